@@ -1,0 +1,24 @@
+"""Extra CLI commands that plugins contribute (``evmdo subsystem NAME COMMAND``)."""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+
+@dataclass(frozen=True)
+class PluginCommand:
+    """A command under ``evmdo subsystem GROUP NAME`` (or ``evmdo lapsim NAME`` for simulators).
+
+    ``run`` receives the parsed arguments and returns a JSON-serialisable result, printed as
+    JSON with ``--json`` and through ``render`` otherwise.
+    """
+
+    group: str
+    name: str
+    help: str
+    run: Callable[[argparse.Namespace], Any]
+    add_arguments: Callable[[argparse.ArgumentParser], None] = field(default=lambda parser: None)
+    render: Callable[[Any], str] | None = None

@@ -1,0 +1,115 @@
+"""Design variables, targets and outputs: what a subsystem declares in its spec."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+DesignValue = Union[bool, int, float, str]
+"""One design variable's value: a real, an integer, or a categorical level."""
+
+OutputValue = Union[float, list[float]]
+"""One output's value: a scalar or a fixed-length vector."""
+
+
+class Contract(BaseModel):
+    """Base of every evmdo contract: unknown keys are errors, values are validated on assignment."""
+
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, frozen=False)
+
+
+class _VariableBase(Contract):
+    name: str = Field(..., description="Identifier used in designs, YAML files and reports.", pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
+    unit: str = Field("1", description="Physical unit of the value, '1' when dimensionless.")
+    description: str = Field("", description="What the variable is, in one sentence.")
+
+
+class RealVariable(_VariableBase):
+    """A continuous variable bounded by [lower, upper]."""
+
+    kind: Literal["real"] = Field("real", description="Discriminator: a continuous variable.")
+    lower: float = Field(..., description="Lower bound, in the variable's unit.")
+    upper: float = Field(..., description="Upper bound, in the variable's unit.")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> "RealVariable":
+        if not self.lower <= self.upper:
+            raise ValueError(f"{self.name}: lower {self.lower} exceeds upper {self.upper}")
+        return self
+
+    def check(self, value: DesignValue) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ValueError(f"{self.name} must be a number, got {value!r}")
+        if not self.lower <= value <= self.upper:
+            raise ValueError(f"{self.name}={value} is outside [{self.lower}, {self.upper}] {self.unit}")
+        return float(value)
+
+
+class IntegerVariable(_VariableBase):
+    """An integer (ordinal) variable bounded by [lower, upper]."""
+
+    kind: Literal["integer"] = Field("integer", description="Discriminator: an integer variable.")
+    lower: int = Field(..., description="Lower bound (inclusive).")
+    upper: int = Field(..., description="Upper bound (inclusive).")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> "IntegerVariable":
+        if not self.lower <= self.upper:
+            raise ValueError(f"{self.name}: lower {self.lower} exceeds upper {self.upper}")
+        return self
+
+    def check(self, value: DesignValue) -> int:
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or int(value) != value:
+            raise ValueError(f"{self.name} must be an integer, got {value!r}")
+        if not self.lower <= value <= self.upper:
+            raise ValueError(f"{self.name}={value} is outside [{self.lower}, {self.upper}]")
+        return int(value)
+
+
+class CategoricalVariable(_VariableBase):
+    """A variable taking one of a finite list of levels (strings, integers or booleans)."""
+
+    kind: Literal["categorical"] = Field("categorical", description="Discriminator: a categorical variable.")
+    levels: list[DesignValue] = Field(..., min_length=1, description="The allowed values, in a fixed order.")
+
+    def check(self, value: DesignValue) -> DesignValue:
+        for level in self.levels:
+            if type(level) is type(value) and level == value:
+                return level
+            if not isinstance(level, (bool, str)) and not isinstance(value, (bool, str)) and level == value:
+                return level
+        raise ValueError(f"{self.name}={value!r} is not one of {self.levels}")
+
+    def index(self, value: DesignValue) -> int:
+        return self.levels.index(self.check(value))
+
+
+DesignVariable = Annotated[
+    Union[RealVariable, IntegerVariable, CategoricalVariable], Field(discriminator="kind")
+]
+
+
+class TargetSpec(Contract):
+    """A target the system may send to a subsystem (a value it should match or exceed)."""
+
+    name: str = Field(..., description="Target identifier, e.g. 'gear_ratio_target'.")
+    unit: str = Field("1", description="Physical unit of the target.")
+    description: str = Field("", description="What the target asks of the subsystem.")
+    lower: float = Field(..., description="Smallest meaningful target value.")
+    upper: float = Field(..., description="Largest meaningful target value.")
+    output: str | None = Field(
+        None, description="Name of the output the target is matched against (for deviation tracking)."
+    )
+    sense: Literal["equal", "at_least", "at_most"] = Field(
+        "equal", description="How the response is compared with the target: match it, reach it, or stay below it."
+    )
+
+
+class OutputSpec(Contract):
+    """An output a subsystem returns."""
+
+    name: str = Field(..., description="Output identifier, e.g. 'mass_kg'.")
+    unit: str = Field("1", description="Physical unit of the output.")
+    description: str = Field("", description="What the output is.")
+    size: int = Field(1, ge=1, description="Number of values: 1 for a scalar, more for a vector output.")

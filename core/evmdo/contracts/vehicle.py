@@ -1,0 +1,208 @@
+"""Vehicle-level types that plugins exchange through the core.
+
+A subsystem turns its design into a :class:`VehicleContribution`; the core gathers the
+contributions by role into a :class:`VehicleAssembly`; a lap simulator turns the assembly
+into a :class:`CompetitionResult`. The lap simulator also produces the
+:class:`MotorLoadSpectrum` the gear-train department uses for fatigue. No plugin imports
+another: this module is all they share.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import Field, model_validator
+
+from .variables import Contract
+
+#: Standard roles in a vehicle assembly. Other departments add roles of their own.
+ROLE_AERO = "aero"
+ROLE_ACCUMULATOR = "accumulator"
+ROLE_GEARTRAIN_FRONT = "geartrain_front"
+ROLE_GEARTRAIN_REAR = "geartrain_rear"
+STANDARD_ROLES = (ROLE_AERO, ROLE_ACCUMULATOR, ROLE_GEARTRAIN_FRONT, ROLE_GEARTRAIN_REAR)
+
+EVENTS = ("acceleration", "skidpad", "autocross", "endurance", "efficiency")
+
+Vector3 = tuple[float, float, float]
+
+
+class MassItem(Contract):
+    """A lumped mass a department adds to the vehicle."""
+
+    name: str = Field(..., description="What the mass is.")
+    mass_kg: float = Field(..., ge=0.0, description="Mass, kg.")
+    cog_m: Vector3 = Field(..., description="Centre of gravity [x from front axle, y from left, z from ground], m.")
+    sprung: bool = Field(True, description="True for sprung mass, False for unsprung.")
+
+
+class BatteryProperties(Contract):
+    """The accumulator as the vehicle sees it."""
+
+    voltage_V: float = Field(..., gt=0, description="Pack voltage at full charge, V.")
+    energy_Wh: float = Field(..., gt=0, description="Usable pack energy, Wh.")
+    discharge_power_W: float = Field(..., gt=0, description="Maximum discharge power, W.")
+    charge_power_W: float = Field(..., gt=0, description="Maximum charge (regeneration) power, W.")
+    mass_kg: float = Field(..., gt=0, description="Pack mass, kg (sprung).")
+    cog_m: Vector3 | None = Field(None, description="Pack centre of gravity [x, y, z], m; the simulator's default location when omitted.")
+
+
+class GearTrainProperties(Contract):
+    """One axle's pair of gear trains as the vehicle sees them."""
+
+    gear_ratio: float = Field(..., gt=0, description="Motor speed over wheel speed, 1.")
+    mass_kg: float = Field(..., ge=0, description="Mass of the axle's two gear trains, kg (unsprung).")
+    efficiency: float = Field(1.0, gt=0, le=1, description="Mechanical efficiency of the gear train, 1.")
+
+
+class AeroMap(Contract):
+    """Aerodynamic coefficients of one fixed aero design over speed and ride heights.
+
+    Arrays are indexed [speed, front ride height, rear ride height]; an axis of length 1
+    means the coefficient does not depend on that state.
+    """
+
+    speed_mps: list[float] = Field(..., min_length=1, description="Speed grid, m/s, increasing.")
+    ride_height_front_mm: list[float] = Field(..., min_length=1, description="Front ride height grid, mm, increasing.")
+    ride_height_rear_mm: list[float] = Field(..., min_length=1, description="Rear ride height grid, mm, increasing.")
+    downforce_area_m2: list[list[list[float]]] = Field(..., description="C_L*A, positive for downforce, m^2.")
+    drag_area_m2: list[list[list[float]]] = Field(..., description="C_D*A, m^2.")
+    front_downforce_share: list[list[list[float]]] = Field(..., description="Share of downforce on the front axle, 1.")
+    air_density_kgpm3: float = Field(1.225, gt=0, description="Air density the coefficients refer to, kg/m^3.")
+    static_ride_height_front_mm: float = Field(..., description="Front ride height with no aero load, mm.")
+    static_ride_height_rear_mm: float = Field(..., description="Rear ride height with no aero load, mm.")
+    source: str = Field("", description="Where the map came from (model, data set, version).")
+
+    @model_validator(mode="after")
+    def _shapes(self) -> "AeroMap":
+        shape = (len(self.speed_mps), len(self.ride_height_front_mm), len(self.ride_height_rear_mm))
+        for name in ("downforce_area_m2", "drag_area_m2", "front_downforce_share"):
+            grid = getattr(self, name)
+            got = (len(grid), len(grid[0]) if grid else 0, len(grid[0][0]) if grid and grid[0] else 0)
+            if got != shape or any(len(row) != shape[1] or any(len(c) != shape[2] for c in row) for row in grid):
+                raise ValueError(f"{name} has shape {got}, expected {shape}")
+        return self
+
+    @classmethod
+    def constant(cls, downforce_area_m2: float, drag_area_m2: float, front_downforce_share: float = 0.5,
+                 ride_height_front_mm: float = 0.0, ride_height_rear_mm: float = 0.0, source: str = "constant") -> "AeroMap":
+        return cls(
+            speed_mps=[0.0], ride_height_front_mm=[ride_height_front_mm], ride_height_rear_mm=[ride_height_rear_mm],
+            downforce_area_m2=[[[downforce_area_m2]]], drag_area_m2=[[[drag_area_m2]]],
+            front_downforce_share=[[[front_downforce_share]]],
+            static_ride_height_front_mm=ride_height_front_mm, static_ride_height_rear_mm=ride_height_rear_mm, source=source,
+        )
+
+
+class VehicleContribution(Contract):
+    """What one subsystem design contributes to the vehicle."""
+
+    role: str = Field(..., description="Role of the subsystem in the vehicle, e.g. 'accumulator', 'geartrain_front'.")
+    battery: BatteryProperties | None = Field(None, description="Set by an accumulator.")
+    gear_train: GearTrainProperties | None = Field(None, description="Set by a gear train.")
+    aero_map: AeroMap | None = Field(None, description="Set by an aero package.")
+    masses: list[MassItem] = Field(default_factory=list, description="Any further lumped masses the design adds.")
+
+
+class PowertrainSettings(Contract):
+    """System-level powertrain settings."""
+
+    power_limit_W: float = Field(80_000.0, gt=0, description="Vehicle power limit for every event but endurance (rules: 80 kW), W.")
+    endurance_power_limit_W: float = Field(80_000.0, gt=0, description="Vehicle power limit applied in endurance, W.")
+
+
+class VehicleAssembly(Contract):
+    """A complete, fixed vehicle: contributions by role plus system settings."""
+
+    components: dict[str, VehicleContribution] = Field(..., description="Contributions keyed by role.")
+    powertrain: PowertrainSettings = Field(default_factory=PowertrainSettings, description="System-level powertrain settings.")
+    chassis: dict[str, Any] = Field(default_factory=dict, description="Overrides of the simulator's chassis, tire and motor parameters, validated by the simulator.")
+
+    def component(self, role: str) -> VehicleContribution:
+        try:
+            return self.components[role]
+        except KeyError:
+            raise KeyError(f"the vehicle has no '{role}' component; it has {sorted(self.components)}") from None
+
+
+class MotorLoadSpectrum(Contract):
+    """Time a motor spends in each torque x speed bin, for fatigue analysis."""
+
+    torque_edges_Nm: list[float] = Field(..., min_length=2, description="Motor torque bin edges, N m (negative for regeneration).")
+    speed_edges_rpm: list[float] = Field(..., min_length=2, description="Motor speed bin edges, rpm.")
+    time_s: list[list[float]] = Field(..., description="Time in each bin, s, indexed [torque bin][speed bin], already multiplied by repeat.")
+    repeat: int = Field(1, ge=1, description="Number of event repetitions the times include.")
+    event: str = Field(..., description="Event the spectrum was recorded on.")
+    motor: str = Field("most loaded", description="Which motor the spectrum belongs to.")
+    source: str = Field("", description="Vehicle and simulator that produced it.")
+
+    @model_validator(mode="after")
+    def _shape(self) -> "MotorLoadSpectrum":
+        rows, cols = len(self.torque_edges_Nm) - 1, len(self.speed_edges_rpm) - 1
+        if len(self.time_s) != rows or any(len(r) != cols for r in self.time_s):
+            raise ValueError(f"time_s must be {rows} x {cols}")
+        return self
+
+
+class AccelerationResult(Contract):
+    time_s: float = Field(..., description="Time over 75 m from a standing start, s.")
+    top_speed_kmh: float = Field(..., description="Speed at the finish line, km/h.")
+    score: float = Field(..., description="Points, eq. 3.1.")
+
+
+class SkidpadResult(Contract):
+    time_s: float = Field(..., description="Time for one lap of the r = 9.125 m circle, s.")
+    speed_kmh: float = Field(..., description="Steady-state cornering speed, km/h.")
+    score: float = Field(..., description="Points, eq. 3.2.")
+
+
+class AutocrossResult(Contract):
+    time_s: float = Field(..., description="Time for one lap from a standing start, s.")
+    score: float = Field(..., description="Points, eq. 3.3.")
+
+
+class EnduranceResult(Contract):
+    time_s: float = Field(..., description="Total event time (2 standing + 14 running laps), s.")
+    average_lap_s: float = Field(..., description="Average lap time, s.")
+    laps_completed: int = Field(..., description="Laps completed before the accumulator ran out (16 when finished).")
+    energy_used_Wh: float = Field(..., description="Energy drawn from the accumulator, Wh.")
+    energy_regenerated_Wh: float = Field(..., description="Energy returned to the accumulator, Wh.")
+    drag_losses_Wh: float = Field(..., description="Work done against aerodynamic drag, Wh.")
+    energy_remaining_Wh: float = Field(..., description="Accumulator energy left at the end, Wh.")
+    score: float = Field(..., description="Points, eq. 3.4.")
+
+
+class EfficiencyResult(Contract):
+    co2_per_lap_kg: float = Field(..., description="Average equivalent CO2 per endurance lap, kg.")
+    score: float = Field(..., description="Points, eq. 3.5-3.6.")
+
+
+class EventResults(Contract):
+    acceleration: AccelerationResult | None = Field(None, description="Acceleration event.")
+    skidpad: SkidpadResult | None = Field(None, description="Skid-pad event.")
+    autocross: AutocrossResult | None = Field(None, description="Autocross event.")
+    endurance: EnduranceResult | None = Field(None, description="Endurance event.")
+    efficiency: EfficiencyResult | None = Field(None, description="Efficiency, scored from the endurance run.")
+
+
+class Trace(Contract):
+    """A speed trace along an event's track, for plots and reports."""
+
+    distance_m: list[float] = Field(..., description="Distance along the track, m.")
+    speed_mps: list[float] = Field(..., description="Simulated speed, m/s.")
+    steady_state_speed_mps: list[float] | None = Field(None, description="Steady-state maximum speed envelope, m/s.")
+    braking_speed_mps: list[float] | None = Field(None, description="Braking-limited speed envelope, m/s.")
+    ax_mps2: list[float] | None = Field(None, description="Longitudinal acceleration, m/s^2.")
+    ay_mps2: list[float] | None = Field(None, description="Lateral acceleration, m/s^2.")
+
+
+class CompetitionResult(Contract):
+    """Event results and points of one vehicle."""
+
+    events: EventResults = Field(..., description="Results of each simulated event.")
+    total_score: float = Field(..., description="Sum of the simulated events' points.")
+    traces: dict[str, Trace] | None = Field(None, description="Speed traces by event name, when requested.")
+    energy_per_lap_Wh: list[float] | None = Field(None, description="Net battery energy per endurance lap, Wh, when requested.")
+
+
+EventName = Literal["acceleration", "skidpad", "autocross", "endurance", "efficiency"]

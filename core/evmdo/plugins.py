@@ -1,0 +1,171 @@
+"""The plugin manager: loads the ``evmdo`` entry points lazily and collects what they register."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from importlib import metadata
+
+import pluggy
+
+from . import hookspecs
+from .commands import PluginCommand
+from .errors import PluginError
+from .subsystem import LapSimulator, Subsystem
+
+ENTRY_POINT_GROUP = "evmdo"
+SELECT_VARIABLE = "EVMDO_PLUGINS"
+
+
+@dataclass
+class PluginInfo:
+    """One discovered plugin: entry point name, distribution, version and what it provides."""
+
+    name: str
+    distribution: str
+    version: str
+    kinds: list[str] = field(default_factory=list)
+    error: str | None = None
+
+    def as_dict(self) -> dict:
+        return {"name": self.name, "distribution": self.distribution, "version": self.version,
+                "kind": ",".join(self.kinds) or "none", "error": self.error}
+
+
+class EvmdoPluginManager:
+    """A typed wrapper around :class:`pluggy.PluginManager` with one method per hook.
+
+    Entry points load on first use. ``EVMDO_PLUGINS`` (comma-separated entry-point names)
+    selects which load; set but empty, none load. A plugin that fails to import is reported
+    in :attr:`infos` with its reason while the others keep working.
+    """
+
+    def __init__(self, *, discover: bool = True, selected: list[str] | None = None):
+        self._pm = pluggy.PluginManager("evmdo")
+        self._pm.add_hookspecs(hookspecs)
+        self._discover = discover
+        self._selected = selected
+        self._loaded = False
+        self.infos: list[PluginInfo] = []
+        self._subsystems: dict[str, Subsystem] | None = None
+        self._simulators: dict[str, LapSimulator] | None = None
+        self._commands: list[PluginCommand] | None = None
+
+    def register(self, module: object, name: str | None = None) -> None:
+        """Register a plugin module or object directly (tests, built-ins)."""
+        self._pm.register(module, name=name)
+        self._pm.check_pending()
+        self._reset_caches()
+        if name and not any(info.name == name for info in self.infos):
+            self.infos.append(PluginInfo(name=name, distribution="(registered)", version="", kinds=self._kinds(module)))
+
+    def _reset_caches(self) -> None:
+        self._subsystems = self._simulators = self._commands = None
+
+    def _selection(self) -> set[str] | None:
+        if self._selected is not None:
+            return set(self._selected)
+        raw = os.environ.get(SELECT_VARIABLE)
+        if raw is None:
+            return None
+        return {part.strip() for part in raw.split(",") if part.strip()}
+
+    def load(self) -> None:
+        if self._loaded:
+            return
+        self._loaded = True
+        if not self._discover:
+            return
+        selection = self._selection()
+        for entry_point in metadata.entry_points(group=ENTRY_POINT_GROUP):
+            if selection is not None and entry_point.name not in selection:
+                continue
+            distribution = entry_point.dist.name if entry_point.dist else "?"
+            version = entry_point.dist.version if entry_point.dist else "?"
+            info = PluginInfo(name=entry_point.name, distribution=distribution, version=version)
+            self.infos.append(info)
+            try:
+                module = entry_point.load()
+                self._pm.register(module, name=entry_point.name)
+                self._pm.check_pending()
+                info.kinds = self._kinds(module)
+            except Exception as error:  # a broken plugin must not take the others down
+                info.error = f"{type(error).__name__}: {error}"
+                if self._pm.is_registered(locals().get("module")):
+                    self._pm.unregister(module)
+        self._reset_caches()
+
+    @staticmethod
+    def _kinds(module: object) -> list[str]:
+        kinds = []
+        for hook, kind in (("evmdo_register_subsystems", "subsystem"), ("evmdo_register_simulators", "simulator"),
+                           ("evmdo_register_commands", "commands")):
+            if hasattr(module, hook):
+                kinds.append(kind)
+        return kinds
+
+    def _collect(self, hook_name: str) -> list:
+        self.load()
+        items: list = []
+        for impl in getattr(self._pm.hook, hook_name).get_hookimpls():
+            try:
+                impl.function(items.append)
+            except Exception as error:
+                self._mark_error(impl.plugin_name, f"{hook_name} raised {type(error).__name__}: {error}")
+        return items
+
+    def _mark_error(self, plugin_name: str, message: str) -> None:
+        for info in self.infos:
+            if info.name == plugin_name:
+                info.error = message
+                return
+        self.infos.append(PluginInfo(name=plugin_name, distribution="?", version="?", error=message))
+
+    def subsystems(self) -> dict[str, Subsystem]:
+        if self._subsystems is None:
+            self._subsystems = {}
+            for subsystem in self._collect("evmdo_register_subsystems"):
+                self._subsystems[subsystem.spec.name] = subsystem
+        return self._subsystems
+
+    def simulators(self) -> dict[str, LapSimulator]:
+        if self._simulators is None:
+            self._simulators = {sim.name: sim for sim in self._collect("evmdo_register_simulators")}
+        return self._simulators
+
+    def commands(self) -> list[PluginCommand]:
+        if self._commands is None:
+            self._commands = list(self._collect("evmdo_register_commands"))
+        return self._commands
+
+    def subsystem(self, name: str) -> Subsystem:
+        subsystems = self.subsystems()
+        if name not in subsystems:
+            raise PluginError(self._missing("subsystem", name, sorted(subsystems)))
+        return subsystems[name]
+
+    def simulator(self, name: str | None = None) -> LapSimulator:
+        simulators = self.simulators()
+        if name is None and simulators:
+            return next(iter(simulators.values()))
+        if name not in simulators:
+            raise PluginError(self._missing("lap simulator", name or "(any)", sorted(simulators)))
+        return simulators[name]
+
+    def _missing(self, kind: str, name: str, available: list[str]) -> str:
+        broken = [f"{i.name} ({i.error})" for i in self.infos if i.error]
+        message = f"no {kind} '{name}' is installed (available: {', '.join(available) or 'none'})"
+        if broken:
+            message += f"; plugins that failed to load: {'; '.join(broken)}"
+        return message
+
+
+_default: EvmdoPluginManager | None = None
+
+
+def get_plugin_manager() -> EvmdoPluginManager:
+    """The process-wide plugin manager, created on first use."""
+    global _default
+    if _default is None:
+        _default = EvmdoPluginManager()
+    return _default

@@ -1,0 +1,124 @@
+"""The two kinds of component a plugin provides: a subsystem and a lap simulator."""
+
+from __future__ import annotations
+
+import time
+from abc import ABC, abstractmethod
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from .contracts import (
+    CompetitionResult,
+    DesignValue,
+    Evaluation,
+    MotorLoadSpectrum,
+    Response,
+    SubsystemSpec,
+    Targets,
+    VehicleAssembly,
+    VehicleContribution,
+)
+from .errors import InputError
+
+
+class Subsystem(ABC):
+    """A department's model and local optimizer.
+
+    Implementations declare a :class:`SubsystemSpec`, analyse one design with
+    :meth:`evaluate`, and answer targets with :meth:`optimize`. Everything the core needs
+    comes from the spec, so a new department needs no change to the core.
+    """
+
+    @property
+    @abstractmethod
+    def spec(self) -> SubsystemSpec:
+        """The subsystem's self-description."""
+
+    @abstractmethod
+    def evaluate(self, design: Mapping[str, DesignValue], state: Mapping[str, float] | None = None) -> Evaluation:
+        """Analyse one design (optionally at an operating state); raise :class:`InputError` on a bad design."""
+
+    @abstractmethod
+    def optimize(self, targets: Targets) -> Response:
+        """Find the design that best meets ``targets``; never raise for targets that cannot be met."""
+
+    def vehicle_contribution(self, evaluation: Evaluation, role: str) -> VehicleContribution | None:
+        """What the design adds to the vehicle in ``role``; None for a subsystem the vehicle does not see."""
+        return None
+
+    def check_design(self, design: Mapping[str, Any]) -> dict[str, DesignValue]:
+        """Validate a design against the spec, raising :class:`InputError` naming the key."""
+        if not isinstance(design, Mapping):
+            raise InputError(f"a design must be a mapping of variable names to values, got {type(design).__name__}")
+        try:
+            return self.spec.validate_design(dict(design))
+        except ValueError as error:
+            raise InputError(str(error)) from None
+
+    def respond(
+        self,
+        evaluation: Evaluation,
+        targets: Targets,
+        *,
+        target_constraints: Mapping[str, float] | None = None,
+        objective: float | None = None,
+        evaluations: int,
+        started: float,
+        solver: str,
+        status: str = "optimized",
+    ) -> Response:
+        """Build a :class:`Response` from the chosen design's evaluation.
+
+        ``target_constraints`` are the relaxed target constraints in g <= 0 form; they count
+        toward feasibility and violation like the design constraints.
+        """
+        constraints = dict(evaluation.constraints)
+        constraints.update(target_constraints or {})
+        violations = {name: float(g) for name, g in constraints.items() if g > 0.0}
+        return Response(
+            subsystem=self.spec.name,
+            design=dict(evaluation.design),
+            outputs=dict(evaluation.outputs),
+            feasible=not violations,
+            violation=float(sum(violations.values())),
+            constraint_violations=violations,
+            target_deviation=target_deviation(self.spec, evaluation, targets),
+            objective=objective,
+            evaluations=evaluations,
+            wall_time_s=time.perf_counter() - started,
+            solver=solver,
+            status=status,
+        )
+
+
+def target_deviation(spec: SubsystemSpec, evaluation: Evaluation, targets: Targets) -> dict[str, float]:
+    """Output minus target for every target that names the output it is matched against."""
+    deviation = {}
+    for target in spec.targets:
+        if target.name in targets.values and target.output is not None:
+            value = evaluation.outputs[target.output]
+            if isinstance(value, list):
+                continue
+            deviation[target.name] = float(value) - targets.values[target.name]
+    return deviation
+
+
+class LapSimulator(ABC):
+    """Turns a fixed vehicle into event results and points."""
+
+    name: str = "lapsim"
+
+    @abstractmethod
+    def simulate(
+        self, assembly: VehicleAssembly, events: Sequence[str] | None = None, *, traces: bool = False
+    ) -> CompetitionResult:
+        """Simulate the chosen events (all five when None) and score them."""
+
+    def write_plots(self, assembly: VehicleAssembly, result: CompetitionResult, directory: Path) -> list[Path]:
+        """Write the simulator's plots of ``result`` (simulated with traces) into ``directory``."""
+        raise NotImplementedError(f"{type(self).__name__} does not write plots")
+
+    def load_spectrum(self, assembly: VehicleAssembly, event: str = "autocross", repeat: int = 1) -> MotorLoadSpectrum:
+        """Motor torque x speed histogram over ``repeat`` runs of ``event``."""
+        raise NotImplementedError(f"{type(self).__name__} does not produce load spectra")

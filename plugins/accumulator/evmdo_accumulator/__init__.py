@@ -1,0 +1,1 @@
+"""evmdo-accumulator: Accumulator subsystem: cell database, pack model, certified exhaustive and NOMAD optimizers."""

@@ -1,0 +1,1 @@
+"""evmdo-aero: Aerodynamics subsystem: stand-in DOE, smt Kriging surrogate, aero maps, local optimizer."""

@@ -1,0 +1,1 @@
+"""evmdo-lapsim: Quasi-steady-state two-track lap simulation and FSAE dynamic-event scoring."""
