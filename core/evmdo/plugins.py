@@ -122,6 +122,7 @@ class EvmdoPluginManager:
         self.infos.append(PluginInfo(name=plugin_name, distribution="?", version="?", error=message))
 
     def subsystems(self) -> dict[str, Subsystem]:
+        self.load()
         if self._subsystems is None:
             self._subsystems = {}
             for subsystem in self._collect("evmdo_register_subsystems"):
@@ -129,11 +130,13 @@ class EvmdoPluginManager:
         return self._subsystems
 
     def simulators(self) -> dict[str, LapSimulator]:
+        self.load()
         if self._simulators is None:
             self._simulators = {sim.name: sim for sim in self._collect("evmdo_register_simulators")}
         return self._simulators
 
     def commands(self) -> list[PluginCommand]:
+        self.load()
         if self._commands is None:
             self._commands = list(self._collect("evmdo_register_commands"))
         return self._commands

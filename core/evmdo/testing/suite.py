@@ -90,6 +90,7 @@ class SubsystemContractSuite:
         assert isinstance(response, Response)
         Response.model_validate(response.model_dump())
         assert response.subsystem == self.subsystem_name
+        assert set(response.outputs) == {o.name for o in subsystem.spec.outputs}, "response outputs differ from the spec"
         assert response.feasible, f"example targets should be met: {response.constraint_violations}"
         assert response.violation == 0.0
         subsystem.spec.validate_design(response.design)

@@ -1,0 +1,148 @@
+"""Augmented-Lagrangian ATC coordinator (Tosserams, Etman, Papalambros and Rooda, 2006).
+
+A two-level hierarchy: one top element and its children, each a :class:`Subsystem`. The
+top sends each child targets ``t`` and the child answers with responses ``r``; each link's
+inconsistency ``c = t - r`` is relaxed by ``phi(c) = v'c + ||w o c||^2`` in both the top's
+and the child's local problem. The coordinator alternates top and children solves
+(``inner_iterations`` passes), then updates the multipliers ``v <- v + 2 w o w o c`` and
+multiplies by ``beta`` the weights of links whose ``|c|`` did not shrink below ``gamma``
+times its previous value.
+
+The top's targets are the children's responses, so the top sees ``c' = r - t = -c``: the
+coordinator sends it ``-v`` so that both sides minimise the same ``phi``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+
+from ..contracts import DesignValue, Response, Targets
+from ..errors import InputError
+from ..subsystem import Subsystem
+from .al_contracts import ALIteration, ALResult, ALSettings, ATCLink
+
+Design = Mapping[str, DesignValue]
+
+
+class AugmentedLagrangianATC:
+    """Coordinates a top element and its children by the method of multipliers.
+
+    :param top: the top element; each link's ``parent_target`` is one of its targets.
+    :param children: the child elements, named by their spec.
+    :param links: the link map top target <-> child target (see :class:`ATCLink`).
+    :param settings: penalty parameters and stopping tolerances.
+    """
+
+    def __init__(self, top: Subsystem, children: Sequence[Subsystem], links: Sequence[ATCLink],
+                 settings: ALSettings | None = None):
+        self.top = top
+        self.children = {child.spec.name: child for child in children}
+        self.links = list(links)
+        self.settings = settings or ALSettings()
+        self._parent_output = {link.key: _target_output(top, link.parent_target) for link in self.links}
+        self._child_output = {}
+        for link in self.links:
+            if link.child not in self.children:
+                raise InputError(f"link {link.key}: no child named '{link.child}' (children: {sorted(self.children)})")
+            self._child_output[link.key] = _target_output(self.children[link.child], link.child_target)
+        if len({link.key for link in self.links}) != len(self.links):
+            raise InputError("the link map names a child target twice")
+
+    def inconsistency(self, top_response: Response, child_responses: Mapping[str, Response]) -> dict[str, float]:
+        """``c = t - r`` per link key: the top's copy minus the child's response."""
+        return {link.key: float(top_response.outputs[self._parent_output[link.key]])
+                - float(child_responses[link.child].outputs[self._child_output[link.key]]) for link in self.links}
+
+    def _top_targets(self, responses: Mapping[str, Response], v: dict, w: dict, start: Design) -> Targets:
+        values = {link.parent_target: float(responses[link.child].outputs[self._child_output[link.key]])
+                  for link in self.links}
+        return Targets(values=values, multipliers={link.parent_target: -v[link.key] for link in self.links},
+                       weights={link.parent_target: w[link.key] for link in self.links},
+                       start_design=dict(start), budget=self.settings.local_budget)
+
+    def _child_targets(self, name: str, top_response: Response, v: dict, w: dict, start: Design) -> Targets:
+        links = [link for link in self.links if link.child == name]
+        return Targets(values={link.child_target: float(top_response.outputs[self._parent_output[link.key]])
+                               for link in links},
+                       multipliers={link.child_target: v[link.key] for link in links},
+                       weights={link.child_target: w[link.key] for link in links},
+                       start_design=dict(start), budget=self.settings.local_budget)
+
+    def _start(self, start_designs: Mapping[str, Design] | None) -> tuple[Response, dict[str, Response]]:
+        """Evaluate every element at its start design (its baseline when none is given)."""
+        start_designs = start_designs or {}
+
+        def evaluated(element: Subsystem) -> Response:
+            design = start_designs.get(element.spec.name, element.spec.baseline_design)
+            return element.optimize(Targets(fixed_design=dict(design)))
+
+        return evaluated(self.top), {name: evaluated(child) for name, child in self.children.items()}
+
+    def solve(self, start_designs: Mapping[str, Design] | None = None) -> ALResult:
+        """Coordinate from ``start_designs`` (by subsystem name) until consistent and stationary."""
+        settings = self.settings
+        started = time.perf_counter()
+        top_response, child_responses = self._start(start_designs)
+        keys = [link.key for link in self.links]
+        v = dict.fromkeys(keys, settings.initial_multiplier)
+        w = dict.fromkeys(keys, settings.initial_weight)
+        previous_c = self.inconsistency(top_response, child_responses)
+        previous_objective, history, evaluations = None, [], 0
+        converged, reason = False, f"reached max_iterations={settings.max_iterations}"
+        for iteration in range(1, settings.max_iterations + 1):
+            step_evaluations = 0
+            for _ in range(settings.inner_iterations):
+                top_response = self.top.optimize(self._top_targets(child_responses, v, w, top_response.design))
+                step_evaluations += top_response.evaluations
+                for name, child in self.children.items():
+                    targets = self._child_targets(name, top_response, v, w, child_responses[name].design)
+                    child_responses[name] = child.optimize(targets)
+                    step_evaluations += child_responses[name].evaluations
+            evaluations += step_evaluations
+            c = self.inconsistency(top_response, child_responses)
+            objective = _total_objective(top_response, child_responses)
+            max_c = max(abs(value) for value in c.values())
+            history.append(ALIteration(iteration=iteration, objective=objective, max_inconsistency=max_c,
+                                       inconsistency=c, max_weight=max(w.values()), evaluations=step_evaluations,
+                                       wall_time_s=time.perf_counter() - started))
+            if previous_objective is not None and max_c <= settings.consistency_tolerance and \
+                    abs(objective - previous_objective) <= settings.objective_tolerance * max(abs(objective), 1e-12):
+                converged, reason = True, "consistent and objective stationary"
+                break
+            v, w = update_multipliers(v, w, c, previous_c, settings)
+            previous_c, previous_objective = c, objective
+        return ALResult(converged=converged, reason=reason, objective=objective, max_inconsistency=max_c,
+                        iterations=len(history), evaluations=evaluations, wall_time_s=time.perf_counter() - started,
+                        responses={self.top.spec.name: top_response, **child_responses},
+                        multipliers=v, weights=w, history=history)
+
+
+def update_multipliers(v: Mapping[str, float], w: Mapping[str, float], c: Mapping[str, float],
+                       previous_c: Mapping[str, float], settings: ALSettings) -> tuple[dict, dict]:
+    """``v <- v + 2 w o w o c``; ``w <- beta w`` where ``|c| > gamma |c_previous|`` (capped at max_weight)."""
+    keys = list(v)
+    weight = np.array([w[k] for k in keys])
+    now = np.array([c[k] for k in keys])
+    before = np.array([previous_c[k] for k in keys])
+    multiplier = np.array([v[k] for k in keys]) + 2.0 * weight * weight * now
+    grow = np.abs(now) > settings.gamma * np.abs(before)
+    weight = np.where(grow, np.minimum(settings.beta * weight, settings.max_weight), weight)
+    return dict(zip(keys, multiplier.tolist())), dict(zip(keys, weight.tolist()))
+
+
+def _target_output(element: Subsystem, target_name: str) -> str:
+    for target in element.spec.targets:
+        if target.name == target_name:
+            if target.output is None:
+                raise InputError(f"{element.spec.name}: target '{target_name}' names no output to link")
+            return target.output
+    raise InputError(f"{element.spec.name}: no target '{target_name}' "
+                     f"(targets: {sorted(t.name for t in element.spec.targets)})")
+
+
+def _total_objective(top_response: Response, child_responses: Mapping[str, Response]) -> float:
+    responses = [top_response, *child_responses.values()]
+    return float(sum(r.objective for r in responses if r.objective is not None))

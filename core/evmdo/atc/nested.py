@@ -1,0 +1,160 @@
+"""The nested ATC coordinator of the thesis (chapter 4).
+
+The system optimizer (NOMAD) proposes system variables; every evaluation sends targets down
+to each subsystem, whose local optimizer answers with a :class:`Response`; a system analysis
+(for a vehicle: assemble it and run the lap simulation) scores the responses. A subsystem
+that cannot meet its targets reaches NOMAD as a progressive-barrier constraint equal to its
+violation, so the system optimizer is steered away from targets nobody can meet.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+import traceback
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..contracts import CategoricalVariable, DesignValue, IntegerVariable, RealVariable, Response, Targets
+from ..optimize import nomad_minimize
+from ..subsystem import Subsystem
+
+SystemAnalysis = Callable[[Mapping[str, DesignValue], Mapping[str, Response]], tuple[float, dict[str, float], Any]]
+"""(system variables, responses by role) -> (objective, extra constraints c <= 0, details)."""
+
+
+@dataclass
+class SubsystemLink:
+    """How the system drives one subsystem in one role.
+
+    ``targets`` maps each target name to the system variable that sets it, or to a constant.
+    ``design_from`` maps subsystem design variables to system variables (for a subsystem whose
+    variables the system sets directly, like the thesis's aero angles). ``fixed_design``
+    freezes the subsystem (the thesis's "battery 1 / battery 2" studies).
+    """
+
+    role: str
+    subsystem: Subsystem
+    targets: dict[str, str | float] = field(default_factory=dict)
+    design_from: dict[str, str] = field(default_factory=dict)
+    fixed_design: dict[str, DesignValue] | None = None
+    options: dict[str, Any] = field(default_factory=dict)
+    solver: str | None = None
+
+    def targets_for(self, x: Mapping[str, DesignValue], seed: int) -> Targets:
+        values = {name: float(x[source]) if isinstance(source, str) else float(source)
+                  for name, source in self.targets.items()}
+        fixed = self.fixed_design
+        if self.design_from:
+            fixed = {**(fixed or {}), **{var: x[source] for var, source in self.design_from.items()}}
+        return Targets(values=values, options=self.options, fixed_design=fixed, solver=self.solver, seed=seed)
+
+
+@dataclass
+class SystemEvaluation:
+    """One system-level evaluation: what went down, what came up, and the score."""
+
+    x: dict[str, DesignValue]
+    targets: dict[str, Targets]
+    responses: dict[str, Response]
+    objective: float
+    constraints: dict[str, float]
+    details: Any = None
+    wall_time_s: float = 0.0
+    error: str | None = None
+
+    @property
+    def feasible(self) -> bool:
+        return self.error is None and all(c <= 0.0 for c in self.constraints.values())
+
+
+class NestedATC:
+    """Nested ATC: NOMAD over the system variables, local optimizers inside every evaluation."""
+
+    def __init__(self, variables: Sequence[RealVariable | IntegerVariable | CategoricalVariable],
+                 links: Sequence[SubsystemLink], analysis: SystemAnalysis, *, seed: int = 0,
+                 extra_constraints: Sequence[str] = ()):
+        self.variables = list(variables)
+        self.links = list(links)
+        self.analysis = analysis
+        self.seed = seed
+        self.constraint_names = [f"{link.role}_violation" for link in self.links] + list(extra_constraints)
+        self._cache: dict[str, Response] = {}
+
+    # -- encoding for NOMAD: categorical levels become integer indices
+    def encode(self, x: Mapping[str, DesignValue]) -> list[float]:
+        return [float(v.index(x[v.name])) if isinstance(v, CategoricalVariable) else float(x[v.name])
+                for v in self.variables]
+
+    def decode(self, point: Sequence[float]) -> dict[str, DesignValue]:
+        x: dict[str, DesignValue] = {}
+        for variable, value in zip(self.variables, point):
+            if isinstance(variable, CategoricalVariable):
+                x[variable.name] = variable.levels[int(round(value))]
+            elif isinstance(variable, IntegerVariable):
+                x[variable.name] = int(round(value))
+            else:
+                x[variable.name] = float(value)
+        return x
+
+    def bounds(self) -> tuple[list[float], list[float], list[str]]:
+        lower, upper, types = [], [], []
+        for v in self.variables:
+            if isinstance(v, CategoricalVariable):
+                lower.append(0.0), upper.append(float(len(v.levels) - 1)), types.append("I")
+            else:
+                lower.append(float(v.lower)), upper.append(float(v.upper))
+                types.append("I" if isinstance(v, IntegerVariable) else "R")
+        return lower, upper, types
+
+    def respond(self, link: SubsystemLink, targets: Targets) -> Response:
+        key = json.dumps([link.subsystem.spec.name, targets.model_dump(mode="json")], sort_keys=True)
+        cached = self._cache.get(key)
+        if cached is None:
+            cached = self._cache[key] = link.subsystem.optimize(targets)
+        return cached
+
+    def evaluate(self, x: Mapping[str, DesignValue]) -> SystemEvaluation:
+        """Cascade targets for ``x``, collect responses, run the system analysis. Never raises."""
+        started = time.perf_counter()
+        x = dict(x)
+        targets = {link.role: link.targets_for(x, self.seed) for link in self.links}
+        responses: dict[str, Response] = {}
+        try:
+            for link in self.links:
+                responses[link.role] = self.respond(link, targets[link.role])
+            objective, extra, details = self.analysis(x, responses)
+            constraints = {f"{role}_violation": r.violation for role, r in responses.items()}
+            constraints.update(extra)
+            error = None if math.isfinite(objective) else f"non-finite objective {objective}"
+        except Exception as exc:  # recorded and reported, never swallowed silently
+            objective, constraints, details = math.inf, {}, None
+            error = f"{type(exc).__name__}: {exc} | {traceback.format_exc(limit=4).splitlines()[-2].strip()}"
+        return SystemEvaluation(x=x, targets=targets, responses=responses, objective=float(objective),
+                                constraints=constraints, details=details,
+                                wall_time_s=time.perf_counter() - started, error=error)
+
+    def blackbox_result(self, evaluation: SystemEvaluation) -> tuple[float, list[float]] | None:
+        if evaluation.error is not None:
+            return None
+        return evaluation.objective, [evaluation.constraints.get(name, 0.0) for name in self.constraint_names]
+
+    def optimize(self, x0: Mapping[str, DesignValue], *, budget: int, seed: int = 0,
+                 evaluate_batch: Callable[[list[dict[str, DesignValue]]], list[SystemEvaluation]] | None = None,
+                 block_size: int = 1, extra_parameters: Sequence[str] = ()):
+        """Run NOMAD from ``x0``; ``evaluate_batch`` evaluates blocks (parallel runners)."""
+        lower, upper, types = self.bounds()
+        if evaluate_batch is None:
+            def single(point: list[float]):
+                return self.blackbox_result(self.evaluate(self.decode(point)))
+            return nomad_minimize(single, self.encode(x0), lower, upper, input_types=types,
+                                  n_constraints=len(self.constraint_names), budget=budget, seed=seed,
+                                  extra_parameters=extra_parameters)
+
+        def batch(points: list[list[float]]):
+            return [self.blackbox_result(e) for e in evaluate_batch([self.decode(p) for p in points])]
+        return nomad_minimize(None, self.encode(x0), lower, upper, input_types=types, batch=batch,
+                              block_size=block_size, n_constraints=len(self.constraint_names), budget=budget,
+                              seed=seed, extra_parameters=extra_parameters)

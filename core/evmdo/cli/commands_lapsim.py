@@ -1,0 +1,89 @@
+"""``evmdo lapsim VEHICLE.yaml`` and ``evmdo lapsim load-spectrum VEHICLE.yaml``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from ..contracts import EVENTS
+from ..errors import InputError
+from ..io import load_yaml
+from ..plugins import EvmdoPluginManager
+from ..vehicle import assemble_vehicle
+from .util import plugin_call, table
+
+
+def _parse_events(raw: str | None) -> list[str] | None:
+    if raw is None:
+        return None
+    events = [e.strip() for e in raw.split(",") if e.strip()]
+    unknown = [e for e in events if e not in EVENTS]
+    if unknown:
+        raise InputError(f"unknown event {unknown[0]!r}; events are {', '.join(EVENTS)}", key="--events", value=raw)
+    return events
+
+
+def _vehicle_parser(prog: str) -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog=prog)
+    parser.add_argument("vehicle", type=Path, help="vehicle YAML (see examples/baseline.yaml)")
+    parser.add_argument("--json", action="store_true")
+    parser.add_argument("--set", dest="overrides", action="append", default=[])
+    parser.add_argument("--simulator", default=None, help="lap simulator plugin (the only one when omitted)")
+    return parser
+
+
+def render_competition(result: dict) -> str:
+    rows = []
+    for event, values in result["events"].items():
+        if values is None:
+            continue
+        details = ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
+                            for k, v in values.items() if k != "score")
+        rows.append([event, f"{values['score']:.2f}", details])
+    rows.append(["total", f"{result['total_score']:.2f}", ""])
+    return table(rows, ["event", "points", "details"])
+
+
+def lapsim(args: argparse.Namespace, manager: EvmdoPluginManager):
+    rest = list(args.rest)
+    if rest and rest[0] == "load-spectrum":
+        return _load_spectrum(args, rest[1:], manager)
+    parser = _vehicle_parser("evmdo lapsim")
+    parser.add_argument("--events", default=None, help="comma-separated events (all five when omitted)")
+    parser.add_argument("--plot", type=Path, default=None, metavar="DIR", help="write speed traces, g-g and energy plots")
+    sub = parser.parse_args(rest)
+    args.json = args.json or sub.json
+    events = _parse_events(sub.events)
+    config = load_yaml(sub.vehicle, args.overrides + sub.overrides)
+    simulator = manager.simulator(sub.simulator)
+    assembly = assemble_vehicle(config, manager, str(sub.vehicle))
+    result = plugin_call(f"simulator '{simulator.name}'", simulator.simulate, assembly, events, traces=sub.plot is not None)
+    payload = result.model_dump(exclude={"traces", "energy_per_lap_Wh"}, exclude_none=True)
+    if sub.plot is not None:
+        sub.plot.mkdir(parents=True, exist_ok=True)
+        written = plugin_call(f"simulator '{simulator.name}' plots", simulator.write_plots, assembly, result, sub.plot)
+        payload["plots"] = [str(p) for p in written]
+    return payload, render_competition
+
+
+def _load_spectrum(args: argparse.Namespace, rest: list[str], manager: EvmdoPluginManager):
+    parser = _vehicle_parser("evmdo lapsim load-spectrum")
+    parser.add_argument("--event", default="autocross", choices=[e for e in EVENTS if e != "efficiency"])
+    parser.add_argument("--repeat", type=int, default=440, help="number of event repetitions (thesis: 440 autocross)")
+    parser.add_argument("--output", type=Path, default=None, help="write the MotorLoadSpectrum JSON here")
+    sub = parser.parse_args(rest)
+    args.json = args.json or sub.json
+    if sub.repeat < 1:
+        raise InputError("must be at least 1", key="--repeat", value=sub.repeat)
+    config = load_yaml(sub.vehicle, args.overrides + sub.overrides)
+    simulator = manager.simulator(sub.simulator)
+    assembly = assemble_vehicle(config, manager, str(sub.vehicle))
+    spectrum = plugin_call(f"simulator '{simulator.name}'", simulator.load_spectrum, assembly, sub.event, sub.repeat)
+    data = spectrum.model_dump()
+    if sub.output is not None:
+        sub.output.parent.mkdir(parents=True, exist_ok=True)
+        sub.output.write_text(json.dumps(data, indent=1))
+        total = sum(map(sum, spectrum.time_s))
+        return {"output": str(sub.output), "event": sub.event, "repeat": sub.repeat, "total_time_s": total}, None
+    return data, None

@@ -1,0 +1,29 @@
+"""``evmdo study STUDY.yaml`` and ``evmdo report RUN_DIR`` (the vehicle-level studies)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from ..plugins import EvmdoPluginManager
+
+
+def add_study_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("study_file", type=Path, help="study YAML (see examples/studies/)")
+    parser.add_argument("--run-dir", type=Path, default=None, help="where to record the run (default: runs/<study name>)")
+    parser.add_argument("--resume", action="store_true", help="continue a killed run without re-evaluating recorded points")
+    parser.add_argument("--workers", type=int, default=None, help="local worker processes (default: the study's setting)")
+    parser.add_argument("--scheduler", default=None, help="Dask scheduler address, e.g. tcp://HOST:8786")
+    parser.add_argument("--budget", type=int, default=None, help="override the study's evaluation budget")
+    parser.add_argument("--no-progress", action="store_true", help="hide the progress bar")
+    parser.add_argument("--report", action="store_true", help="write the report when the study ends")
+
+
+def study(args: argparse.Namespace, manager: EvmdoPluginManager):
+    from ..study.cli import run_study_command
+    return run_study_command(args, manager)
+
+
+def report(args: argparse.Namespace, manager: EvmdoPluginManager):
+    from ..study.cli import run_report_command
+    return run_report_command(args, manager)

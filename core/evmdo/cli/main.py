@@ -1,0 +1,112 @@
+"""The ``evmdo`` command line.
+
+Every command takes ``--json`` (machine-readable output only on stdout) and, where it reads
+YAML, ``--set dotted.key=value``. Bad input prints one line naming the file, key and value
+and exits with code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from pydantic import ValidationError
+
+from ..errors import EvmdoError, InputError
+from ..io import validation_message
+from ..plugins import get_plugin_manager
+from . import commands_core, commands_lapsim, commands_study
+
+EXIT_BAD_INPUT = 2
+
+
+def _common(top: bool) -> argparse.ArgumentParser:
+    # Subcommands suppress their defaults so that `evmdo --json plugins` keeps the top-level flag.
+    default_json = False if top else argparse.SUPPRESS
+    default_set = [] if top else argparse.SUPPRESS
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--json", action="store_true", default=default_json, help="print machine-readable JSON only")
+    common.add_argument("--set", dest="overrides", action="append", default=default_set, metavar="KEY=VALUE",
+                        help="override a YAML value, e.g. --set aero.alpha_f3_deg=4 (repeatable)")
+    return common
+
+
+def build_parser() -> argparse.ArgumentParser:
+    common = _common(top=False)
+    parser = argparse.ArgumentParser(prog="evmdo", description="MDO of electric race cars by ATC.", parents=[_common(top=True)])
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    sub.add_parser("plugins", parents=[common], help="list discovered plugins")
+    schema = sub.add_parser("schema", parents=[common], help="print the contracts' JSON schemas")
+    schema.add_argument("names", nargs="*", help="contract names (all when omitted)")
+    schema.add_argument("--output", type=Path, help="write one <Name>.schema.json per contract into this folder")
+
+    subsystem = sub.add_parser("subsystem", parents=[common], help="run one subsystem alone",
+                               description="evmdo subsystem NAME spec|evaluate DESIGN.yaml|optimize TARGETS.yaml|PLUGIN-COMMAND")
+    subsystem.add_argument("name", help="subsystem name (see `evmdo plugins`)")
+    subsystem.add_argument("action", help="spec, evaluate, optimize, or a command the plugin adds")
+    subsystem.add_argument("rest", nargs=argparse.REMAINDER, help="arguments of the action")
+
+    lapsim = sub.add_parser("lapsim", parents=[common], help="simulate and score a vehicle",
+                            description="evmdo lapsim VEHICLE.yaml | evmdo lapsim load-spectrum VEHICLE.yaml")
+    lapsim.add_argument("rest", nargs=argparse.REMAINDER, help="VEHICLE.yaml [options] or load-spectrum VEHICLE.yaml [options]")
+
+    study = sub.add_parser("study", parents=[common], help="run a vehicle-level study")
+    commands_study.add_study_arguments(study)
+    report = sub.add_parser("report", parents=[common], help="write the Markdown/PNG report of a run")
+    report.add_argument("run_dir", type=Path, help="the run directory of a study")
+    return parser
+
+
+def emit(result: Any, as_json: bool, render=None) -> None:
+    if as_json:
+        json.dump(result, sys.stdout, indent=2, default=str)
+        sys.stdout.write("\n")
+    elif render is not None:
+        print(render(result))
+    else:
+        print(json.dumps(result, indent=2, default=str))
+
+
+def run(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    manager = get_plugin_manager()
+    handlers = {
+        "plugins": commands_core.plugins,
+        "schema": commands_core.schema,
+        "subsystem": commands_core.subsystem,
+        "lapsim": commands_lapsim.lapsim,
+        "study": commands_study.study,
+        "report": commands_study.report,
+    }
+    result, render = handlers[args.command](args, manager)
+    if result is not None:
+        emit(result, args.json, render)
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    try:
+        return run(argv)
+    except (EvmdoError, ValidationError, FileNotFoundError, NotADirectoryError) as error:
+        if isinstance(error, ValidationError):
+            error = validation_message(error)
+        if isinstance(error, FileNotFoundError):
+            error = InputError("file not found", source=str(error.filename))
+        print(f"evmdo: error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except BrokenPipeError:  # output piped into `head` and the like
+        sys.stderr.close()
+        return 0
+    except KeyboardInterrupt:
+        print("evmdo: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

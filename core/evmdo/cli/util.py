@@ -1,0 +1,24 @@
+"""Helpers shared by the CLI commands."""
+
+from __future__ import annotations
+
+from ..errors import InputError, PluginError
+
+
+def plugin_call(description: str, function, *args, **kwargs):
+    """Call into a plugin, turning anything it raises (but input errors) into a one-line PluginError."""
+    try:
+        return function(*args, **kwargs)
+    except (InputError, PluginError):
+        raise
+    except Exception as error:
+        raise PluginError(f"{description} raised {type(error).__name__}: {error}") from error
+
+
+def table(rows: list[list[str]], header: list[str]) -> str:
+    """A plain fixed-width text table."""
+    cells = [header] + rows
+    widths = [max(len(str(row[i])) for row in cells) for i in range(len(header))]
+    lines = ["  ".join(str(c).ljust(w) for c, w in zip(row, widths)).rstrip() for row in cells]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)

@@ -1,0 +1,82 @@
+"""Assembling a vehicle from subsystem designs through the core's contracts.
+
+A vehicle file maps roles to subsystem designs::
+
+    aero: {alpha_f3_deg: 0, alpha_r2_deg: 0, alpha_r3_deg: 0}
+    geartrain_front: {plugin: geartrain, design: {...}}     # explicit plugin
+    accumulator: {contribution: {role: accumulator, battery: {...}}}   # literal outputs
+    powertrain: {endurance_power_limit_W: 74000}
+    chassis: {...}                                           # simulator overrides
+
+A role's plugin is the section's ``plugin`` key, else the subsystem named like the role,
+else the role without its last ``_suffix`` (``geartrain_front`` -> ``geartrain``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from .contracts import Evaluation, PowertrainSettings, VehicleAssembly, VehicleContribution
+from .errors import InputError, PluginError
+from .io import parse_model
+from .plugins import EvmdoPluginManager
+from .subsystem import Subsystem
+
+SYSTEM_SECTIONS = ("powertrain", "chassis")
+
+
+def plugin_for_role(role: str, section: Mapping[str, Any], manager: EvmdoPluginManager) -> Subsystem:
+    """The subsystem plugin that provides ``role``."""
+    available = manager.subsystems()
+    name = section.get("plugin")
+    if name is None:
+        name = role if role in available else role.rsplit("_", 1)[0]
+    if name not in available:
+        raise PluginError(f"{role}: {manager._missing('subsystem', name, sorted(available))}")
+    return available[name]
+
+
+def role_design(section: Mapping[str, Any]) -> dict[str, Any]:
+    """The design part of a role's section (flat, or under ``design``)."""
+    if "design" in section:
+        design = section["design"]
+        if not isinstance(design, Mapping):
+            raise InputError("design must be a mapping", key="design", value=design)
+        return dict(design)
+    return {k: v for k, v in section.items() if k != "plugin"}
+
+
+def contribution_for(role: str, section: Any, manager: EvmdoPluginManager,
+                     source: str | None = None) -> tuple[VehicleContribution, Evaluation | None]:
+    """Evaluate one role's design and return what it contributes to the vehicle."""
+    if not isinstance(section, Mapping):
+        raise InputError("a role's section must be a mapping", source=source, key=role, value=section)
+    if "contribution" in section:
+        literal = dict(section["contribution"])
+        literal.setdefault("role", role)
+        return parse_model(VehicleContribution, literal, source, f"{role}.contribution"), None
+    subsystem = plugin_for_role(role, section, manager)
+    try:
+        evaluation = subsystem.evaluate(role_design(section))
+    except InputError as error:
+        raise InputError(str(error), source=source, key=role) from None
+    contribution = subsystem.vehicle_contribution(evaluation, role)
+    if contribution is None:
+        raise PluginError(f"{role}: subsystem '{subsystem.spec.name}' contributes nothing to a vehicle")
+    return contribution, evaluation
+
+
+def assemble_vehicle(config: Mapping[str, Any], manager: EvmdoPluginManager,
+                     source: str | None = None) -> VehicleAssembly:
+    """Build a :class:`VehicleAssembly` from a vehicle file's mapping."""
+    components = {}
+    for role, section in config.items():
+        if role in SYSTEM_SECTIONS:
+            continue
+        components[role], _ = contribution_for(role, section, manager, source)
+    powertrain = parse_model(PowertrainSettings, config.get("powertrain", {}) or {}, source, "powertrain")
+    chassis = config.get("chassis", {}) or {}
+    if not isinstance(chassis, Mapping):
+        raise InputError("chassis must be a mapping", source=source, key="chassis", value=chassis)
+    return VehicleAssembly(components=components, powertrain=powertrain, chassis=dict(chassis))

@@ -1,0 +1,83 @@
+"""A toy subsystem plugin used by the core's tests: a cylinder of fixed volume.
+
+Design: radius_m, height_m (real) and material (categorical). Target: volume_target_m3
+(relaxed equality, slack 1 %). Local objective: surface area. The optimum of a closed
+cylinder of volume V has h = 2 r, which the tests check analytically.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+from evmdo.contracts import (CategoricalVariable, Evaluation, MassItem, OutputSpec, RealVariable, SubsystemSpec,
+                             Targets, TargetSpec, VehicleContribution)
+from evmdo.hookspecs import hookimpl
+from evmdo.optimize import nomad_minimize
+from evmdo.subsystem import Subsystem
+
+DENSITY = {"steel": 7850.0, "aluminium": 2700.0}
+
+
+class Cylinder(Subsystem):
+    def __init__(self, slack: float = 0.01):
+        self.slack = slack
+
+    @property
+    def spec(self) -> SubsystemSpec:
+        return SubsystemSpec(
+            name="toy_cylinder", version="1.0",
+            design_variables=[
+                RealVariable(name="radius_m", lower=0.01, upper=1.0, unit="m"),
+                RealVariable(name="height_m", lower=0.01, upper=2.0, unit="m"),
+                CategoricalVariable(name="material", levels=["steel", "aluminium"]),
+            ],
+            targets=[TargetSpec(name="volume_target_m3", unit="m^3", lower=0.001, upper=10.0, output="volume_m3")],
+            outputs=[OutputSpec(name="volume_m3", unit="m^3"), OutputSpec(name="area_m2", unit="m^2"),
+                     OutputSpec(name="mass_kg", unit="kg"), OutputSpec(name="dims_m", unit="m", size=2)],
+            baseline_design={"radius_m": 0.5, "height_m": 1.0, "material": "steel"},
+            example_targets={"volume_target_m3": 1.0}, impossible_targets={"volume_target_m3": 10.0},
+            solvers=["nomad"],
+        )
+
+    def evaluate(self, design, state=None) -> Evaluation:
+        d = self.check_design(design)
+        r, h = d["radius_m"], d["height_m"]
+        area = 2 * math.pi * r * r + 2 * math.pi * r * h
+        return Evaluation(design=d, outputs={"volume_m3": math.pi * r * r * h, "area_m2": area,
+                                             "mass_kg": area * 0.002 * DENSITY[d["material"]], "dims_m": [r, h]})
+
+    def _target_constraints(self, evaluation: Evaluation, targets: Targets) -> dict[str, float]:
+        if "volume_target_m3" not in targets.values:
+            return {}
+        v, t = evaluation.outputs["volume_m3"], targets.values["volume_target_m3"]
+        return {"volume_above": v - t * (1 + self.slack), "volume_below": t * (1 - self.slack) - v}
+
+    def optimize(self, targets: Targets):
+        started = time.perf_counter()
+        if targets.fixed_design is not None:
+            evaluation = self.evaluate(targets.fixed_design)
+            return self.respond(evaluation, targets, target_constraints=self._target_constraints(evaluation, targets),
+                                evaluations=1, started=started, solver="fixed", status="evaluated")
+
+        def blackbox(x):
+            e = self.evaluate({"radius_m": x[0], "height_m": x[1], "material": "aluminium"})
+            c = self._target_constraints(e, targets)
+            return e.outputs["area_m2"], list(c.values())
+
+        result = nomad_minimize(blackbox, [0.5, 1.0], [0.01, 0.01], [1.0, 2.0], n_constraints=2,
+                                budget=targets.budget or 150, seed=targets.seed)
+        x = result.x_best or result.x_least_infeasible
+        evaluation = self.evaluate({"radius_m": x[0], "height_m": x[1], "material": "aluminium"})
+        return self.respond(evaluation, targets, target_constraints=self._target_constraints(evaluation, targets),
+                            objective=evaluation.outputs["area_m2"], evaluations=result.evaluations,
+                            started=started, solver="nomad")
+
+    def vehicle_contribution(self, evaluation, role):
+        return VehicleContribution(role=role, masses=[MassItem(name="cylinder", mass_kg=evaluation.outputs["mass_kg"],
+                                                               cog_m=(0.7, 0.56, 0.3))])
+
+
+@hookimpl
+def evmdo_register_subsystems(register):
+    register(Cylinder())
