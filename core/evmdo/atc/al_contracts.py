@@ -36,7 +36,7 @@ class ALSettings(Contract):
     max_weight: float = Field(1.0e4, gt=0.0, description="Ceiling on w: keeps the local problems well conditioned, 1/(link unit).")
     inner_iterations: int = Field(1, ge=1, description="Top/children passes between multiplier updates (1 = alternating direction), 1.")
     consistency_tolerance: float = Field(1.0e-4, gt=0.0, description="Stop when max |c| is at most this, in the links' units.")
-    objective_tolerance: float = Field(1.0e-4, gt=0.0, description="... and the relative change of the objective is at most this, 1.")
+    objective_tolerance: float = Field(1.0e-4, gt=0.0, description="... and |f_k - f_(k-1)| is at most this times max(|f|, 1), 1.")
     dual_tolerance: float | None = Field(1.0e-2, gt=0.0, description=(
         "... and the dual residual max 2 w^2 |r_k - r_(k-1)| is at most this times max(|f|, 1), 1; "
         "None skips this check. It rejects the consistent but wrong points that large weights freeze on."))

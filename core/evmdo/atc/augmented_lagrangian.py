@@ -81,6 +81,31 @@ class AugmentedLagrangianATC:
 
         return evaluated(self.top), {name: evaluated(child) for name, child in self.children.items()}
 
+    def responses(self, child_responses: Mapping[str, Response]) -> dict[str, float]:
+        """The children's responses ``r`` per link key."""
+        return {link.key: float(child_responses[link.child].outputs[self._child_output[link.key]]) for link in self.links}
+
+    def _sweep(self, top_response: Response, child_responses: dict[str, Response], v: dict, w: dict) -> tuple[Response, int]:
+        """``inner_iterations`` passes of top then children at fixed v, w; returns the top and evaluations."""
+        evaluations = 0
+        for _ in range(self.settings.inner_iterations):
+            top_response = self.top.optimize(self._top_targets(child_responses, v, w, top_response.design))
+            evaluations += top_response.evaluations
+            for name, child in self.children.items():
+                targets = self._child_targets(name, top_response, v, w, child_responses[name].design)
+                child_responses[name] = child.optimize(targets)
+                evaluations += child_responses[name].evaluations
+        return top_response, evaluations
+
+    def _stationary(self, record: ALIteration, previous_objective: float | None) -> bool:
+        """Consistent, objective stationary and (unless disabled) dual residual small."""
+        settings, scale = self.settings, max(abs(record.objective), 1.0)
+        if previous_objective is None or record.max_inconsistency > settings.consistency_tolerance:
+            return False
+        if abs(record.objective - previous_objective) > settings.objective_tolerance * scale:
+            return False
+        return settings.dual_tolerance is None or record.dual_residual <= settings.dual_tolerance * scale
+
     def solve(self, start_designs: Mapping[str, Design] | None = None) -> ALResult:
         """Coordinate from ``start_designs`` (by subsystem name) until consistent and stationary."""
         settings = self.settings
@@ -89,33 +114,27 @@ class AugmentedLagrangianATC:
         keys = [link.key for link in self.links]
         v = dict.fromkeys(keys, settings.initial_multiplier)
         w = dict.fromkeys(keys, settings.initial_weight)
-        previous_c = self.inconsistency(top_response, child_responses)
+        previous_c, previous_r = self.inconsistency(top_response, child_responses), self.responses(child_responses)
         previous_objective, history, evaluations = None, [], 0
         converged, reason = False, f"reached max_iterations={settings.max_iterations}"
         for iteration in range(1, settings.max_iterations + 1):
-            step_evaluations = 0
-            for _ in range(settings.inner_iterations):
-                top_response = self.top.optimize(self._top_targets(child_responses, v, w, top_response.design))
-                step_evaluations += top_response.evaluations
-                for name, child in self.children.items():
-                    targets = self._child_targets(name, top_response, v, w, child_responses[name].design)
-                    child_responses[name] = child.optimize(targets)
-                    step_evaluations += child_responses[name].evaluations
+            top_response, step_evaluations = self._sweep(top_response, child_responses, v, w)
             evaluations += step_evaluations
-            c = self.inconsistency(top_response, child_responses)
-            objective = _total_objective(top_response, child_responses)
-            max_c = max(abs(value) for value in c.values())
-            history.append(ALIteration(iteration=iteration, objective=objective, max_inconsistency=max_c,
-                                       inconsistency=c, max_weight=max(w.values()), evaluations=step_evaluations,
-                                       wall_time_s=time.perf_counter() - started))
-            if previous_objective is not None and max_c <= settings.consistency_tolerance and \
-                    abs(objective - previous_objective) <= settings.objective_tolerance * max(abs(objective), 1e-12):
-                converged, reason = True, "consistent and objective stationary"
+            c, r = self.inconsistency(top_response, child_responses), self.responses(child_responses)
+            record = ALIteration(
+                iteration=iteration, objective=_total_objective(top_response, child_responses),
+                max_inconsistency=max(abs(value) for value in c.values()), inconsistency=c,
+                dual_residual=max(2.0 * w[k] ** 2 * abs(r[k] - previous_r[k]) for k in keys),
+                max_weight=max(w.values()), evaluations=step_evaluations, wall_time_s=time.perf_counter() - started)
+            history.append(record)
+            if self._stationary(record, previous_objective):
+                converged, reason = True, "consistent, objective stationary, dual residual small"
                 break
             v, w = update_multipliers(v, w, c, previous_c, settings)
-            previous_c, previous_objective = c, objective
-        return ALResult(converged=converged, reason=reason, objective=objective, max_inconsistency=max_c,
-                        iterations=len(history), evaluations=evaluations, wall_time_s=time.perf_counter() - started,
+            previous_c, previous_r, previous_objective = c, r, record.objective
+        return ALResult(converged=converged, reason=reason, objective=record.objective,
+                        max_inconsistency=record.max_inconsistency, iterations=len(history), evaluations=evaluations,
+                        wall_time_s=time.perf_counter() - started,
                         responses={self.top.spec.name: top_response, **child_responses},
                         multipliers=v, weights=w, history=history)
 

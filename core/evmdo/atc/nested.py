@@ -42,6 +42,7 @@ class SubsystemLink:
     fixed_design: dict[str, DesignValue] | None = None
     options: dict[str, Any] = field(default_factory=dict)
     solver: str | None = None
+    budget: int | None = None
 
     def targets_for(self, x: Mapping[str, DesignValue], seed: int) -> Targets:
         values = {name: float(x[source]) if isinstance(source, str) else float(source)
@@ -49,7 +50,8 @@ class SubsystemLink:
         fixed = self.fixed_design
         if self.design_from:
             fixed = {**(fixed or {}), **{var: x[source] for var, source in self.design_from.items()}}
-        return Targets(values=values, options=self.options, fixed_design=fixed, solver=self.solver, seed=seed)
+        return Targets(values=values, options=self.options, fixed_design=fixed, solver=self.solver,
+                       budget=self.budget, seed=seed)
 
 
 @dataclass

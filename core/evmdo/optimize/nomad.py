@@ -187,7 +187,7 @@ def nomad_minimize(
     block_size: int = 1,
     extra_parameters: Sequence[str] = (),
     isolate: bool = True,
-    cheap_blackbox: bool = True,
+    cheap_blackbox: bool = False,
 ) -> NomadResult:
     """Minimise ``blackbox`` with NOMAD's MADS.
 
@@ -197,7 +197,8 @@ def nomad_minimize(
         evaluation) instead of ``blackbox``.
     :param isolate: run in a forked child so that the same seed gives the same result.
     :param cheap_blackbox: use 2n orthogonal poll directions without quadratic models or
-        Nelder-Mead search: NOMAD's own overhead then drops from ~3 ms to ~1 ms per point.
+        Nelder-Mead search: NOMAD's overhead drops from ~3 ms to ~1 ms per point, but
+        it converges worse on constrained problems (off by default).
     """
     if (blackbox is None) == (batch is None):
         raise ValueError("give exactly one of blackbox and batch")
