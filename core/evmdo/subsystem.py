@@ -83,6 +83,7 @@ class Subsystem(ABC):
             feasible=not violations,
             violation=float(sum(violations.values())),
             constraint_violations=violations,
+            constraints={name: float(g) for name, g in constraints.items()},
             target_deviation=target_deviation(self.spec, evaluation, targets),
             objective=objective,
             evaluations=evaluations,

@@ -125,6 +125,7 @@ class Response(Contract):
     feasible: bool = Field(..., description="True when every constraint, target constraints included, is satisfied.")
     violation: float = Field(..., ge=0.0, description="Sum of positive constraint values (0 when feasible), in the constraints' units.")
     constraint_violations: dict[str, float] = Field(default_factory=dict, description="Positive part of each violated constraint, by constraint name.")
+    constraints: dict[str, float] = Field(default_factory=dict, description="Every constraint g(x) (g <= 0 satisfied) at the chosen design, for finding active constraints.")
     target_deviation: dict[str, float] = Field(default_factory=dict, description="Output minus target, per target, in the target's unit.")
     objective: float | None = Field(None, description="The local objective at the chosen design, in the subsystem's objective unit.")
     evaluations: int = Field(..., ge=0, description="Number of model evaluations the local optimizer used.")
