@@ -32,7 +32,7 @@ UNIT_TO_M = {"m": 1.0, "in": 0.0254, "ft": 0.3048, "mm": 0.001}
 RACETRACK_DATABASE_COLUMNS = ["x_m", "y_m", "w_tr_right_m", "w_tr_left_m"]
 #: Output resolution of a spline-fitted centreline when neither the call nor the file sets one.
 DEFAULT_CENTRELINE_RESOLUTION_M = 0.5
-DEFAULT_SMOOTHING_M = 0.05
+DEFAULT_SMOOTHING_M = 0.0
 
 
 def shipped_track_path(name: str) -> Path:
