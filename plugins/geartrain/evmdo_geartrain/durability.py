@@ -32,21 +32,25 @@ class StageLoad:
     diametral_pitch: np.ndarray  # (m,)
     pinion_diameter_in: np.ndarray  # (m,)
     lewis_y: np.ndarray  # (m, 2)
-    bending_base: np.ndarray  # (m, 2, b): sigma_b F / (K_m K_s), psi in
-    surface_base: np.ndarray  # (m, b): (sigma_c / C_p)^2 F / (C_m C_s), psi in
+    log_bending_ratio: np.ndarray  # (m, 2, b): log of sigma_b F / (K_m K_s) over the bending strength
+    log_surface_ratio: np.ndarray  # (m, b): log of sigma_c sqrt(F / (C_m C_s)) over the pitting strength
     cycles: np.ndarray  # (m, 2, b): tooth engagements of each member in each bin
 
 
-def _stage(tangential_lbf, velocity_fpm, pitch, pinion_in, j_pair, rim_pair, y_pair, geometry_i, cycles):
+def _stage(steel, tangential_lbf, velocity_fpm, pitch, pinion_in, j_pair, rim_pair, y_pair, geometry_i, cycles):
     settings = agma.factors()
     dynamic = agma.dynamic_factor(velocity_fpm)
     common = settings["application_factor"] / dynamic
     bending = (tangential_lbf * pitch[:, None] * common)[:, None, :] * (rim_pair * settings["idler_factor"] / j_pair)[:, :, None]
     surface = tangential_lbf * common * settings["surface_finish_factor"] / (geometry_i * pinion_in)[:, None]
-    return StageLoad(pitch, pinion_in, y_pair, bending, surface, cycles)
+    contact = settings["elastic_coefficient_sqrt_psi"] * np.sqrt(surface)
+    with np.errstate(divide="ignore"):
+        log_bending = np.log(steel.bending_allowable_psi(bending))
+        log_surface = np.log(steel.surface_allowable_psi(contact))
+    return StageLoad(pitch, pinion_in, y_pair, log_bending, log_surface, cycles)
 
 
-def stage_loads(design: dict[str, np.ndarray], bins: SpectrumBins, planets: int) -> tuple[StageLoad, StageLoad]:
+def stage_loads(design: dict[str, np.ndarray], bins: SpectrumBins, steel: GearSteel, planets: int) -> tuple[StageLoad, StageLoad]:
     """Both stages' loads for designs given as arrays of dp1, dp2, n1..n4 and ring_output."""
     n1, n2, n3, n4 = (np.atleast_1d(np.asarray(design[k])) for k in ("n1", "n2", "n3", "n4"))
     dp1, dp2 = (np.atleast_1d(np.asarray(design[k], dtype=float)) for k in ("dp1", "dp2"))
@@ -65,14 +69,14 @@ def stage_loads(design: dict[str, np.ndarray], bins: SpectrumBins, planets: int)
     rim_backup = ring_rim_thickness_in(dp2, settings["dedendum_modules"]) * dp2 / (
         settings["addendum_modules"] + settings["dedendum_modules"])
     stage1 = _stage(
-        tangential_1, velocity_1, dp1, np.minimum(d1, d2),
+        steel, tangential_1, velocity_1, dp1, np.minimum(d1, d2),
         np.stack([agma.bending_geometry_factor(n1, n2), agma.bending_geometry_factor(n2, n1)], axis=1),
         np.stack([ones, ones], axis=1),
         np.stack([agma.lewis_form_factor(n1), agma.lewis_form_factor(n2)], axis=1),
         agma.pitting_geometry_factor(np.minimum(n1, n2), np.maximum(n1, n2), dp1, internal=False),
         cycles[:, 0:2])
     stage2 = _stage(
-        tangential_2, velocity_2, dp2, d3,
+        steel, tangential_2, velocity_2, dp2, d3,
         np.stack([agma.bending_geometry_factor(n3, RACK_TEETH), agma.bending_geometry_factor(RACK_TEETH, n3)], axis=1),
         np.stack([ones, agma.rim_thickness_factor(rim_backup)], axis=1),
         np.stack([agma.lewis_form_factor(n3), agma.lewis_form_factor(RACK_TEETH * ones)], axis=1),
@@ -86,12 +90,11 @@ def stage_damage(load: StageLoad, steel: GearSteel, face_width_in, flank_masks) 
     face = np.maximum(np.broadcast_to(np.asarray(face_width_in, dtype=float), load.diametral_pitch.shape), 1e-9)
     load_distribution = agma.load_distribution_factor(face, load.pinion_diameter_in)
     size = agma.size_factor(face[:, None], load.lewis_y, load.diametral_pitch[:, None])
-    bending_psi = load.bending_base * (load_distribution[:, None] * size / face[:, None])[:, :, None]
-    bending_life = steel.bending_life.inverse_cycles_to_failure(steel.bending_allowable_psi(bending_psi))
+    log_width_term = np.log(load_distribution[:, None] * size / face[:, None])  # (m, 2)
+    bending_life = steel.bending_life.inverse_cycles_from_log_ratio(load.log_bending_ratio + log_width_term[:, :, None])
     bending = miner_damage_pct(load.cycles, bending_life, flank_masks)
-    elastic = agma.factors()["elastic_coefficient_sqrt_psi"]
-    contact_psi = elastic * np.sqrt(load.surface_base * (load_distribution * size[:, 0] / face)[:, None])
-    surface_life = steel.surface_life.inverse_cycles_to_failure(steel.surface_allowable_psi(contact_psi))
+    surface_life = steel.surface_life.inverse_cycles_from_log_ratio(
+        load.log_surface_ratio + 0.5 * log_width_term[:, :1])
     surface = miner_damage_pct(load.cycles, surface_life[:, None, :], flank_masks).max(axis=1)
     return bending, surface
 
@@ -104,7 +107,7 @@ def stage_worst_damage(load: StageLoad, steel: GearSteel, face_width_in, flank_m
 
 def design_damage(design: dict[str, np.ndarray], bins: SpectrumBins, steel: GearSteel, planets: int):
     """Bending damage of gears 1-4 (m, 4) and pitting damage of stages 1-2 (m, 2), percent."""
-    stage1, stage2 = stage_loads(design, bins, planets)
+    stage1, stage2 = stage_loads(design, bins, steel, planets)
     bending1, surface1 = stage_damage(stage1, steel, design["fw1_in"], bins.flank_masks)
     bending2, surface2 = stage_damage(stage2, steel, design["fw2_in"], bins.flank_masks)
     return np.concatenate([bending1, bending2], axis=1), np.stack([surface1, surface2], axis=1)

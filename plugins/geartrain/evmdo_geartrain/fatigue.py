@@ -42,12 +42,14 @@ class LifeCurve:
 
     def inverse_cycles_to_failure(self, stress_ratio):
         """1 / N_f for a stress over strength-at-1e7 ratio (0 where the ratio is 0)."""
-        ratio = np.maximum(np.asarray(stress_ratio, dtype=float), 1e-300)
-        knee_ratio = self.high_a * self.knee_cycles ** -self.high_b
-        log_ratio = np.log(ratio)
-        low = (log_ratio - np.log(self.low_a)) / self.low_b
-        high = (log_ratio - np.log(self.high_a)) / self.high_b
-        return np.exp(np.minimum(np.where(ratio >= knee_ratio, low, high), 700.0))
+        return self.inverse_cycles_from_log_ratio(np.log(np.maximum(np.asarray(stress_ratio, dtype=float), 1e-300)))
+
+    def inverse_cycles_from_log_ratio(self, log_ratio):
+        """1 / N_f from the log of the stress ratio: N_f = (a / ratio)^(1/b) on the ratio's segment."""
+        log_knee_ratio = np.log(self.high_a) - self.high_b * np.log(self.knee_cycles)
+        exponent = np.where(log_ratio >= log_knee_ratio, (log_ratio - np.log(self.low_a)) / self.low_b,
+                            (log_ratio - np.log(self.high_a)) / self.high_b)
+        return np.exp(np.minimum(exponent, 700.0))
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,122 @@
+"""The exact local optimizer of problem 4.11: enumeration, monotone root-finds, branch and bound.
+
+For a tooth set the mass is c1 FW1 + c2 FW2 and each stage's damage falls as its own face
+width grows (1/F beats the slow growth of K_m and K_s), so the lightest durable design of a
+tooth set takes, per stage, the larger of 8/DP and the face width where the stage's worst
+damage reaches 100 % (a regula falsi in log F, kept on the durable side). Tooth sets are visited
+in order of their mass at the narrowest face widths, a lower bound, and the search stops when
+that bound cannot beat the best durable mass found: the result is the global optimum over the
+discrete choices. Durable face widths are memoised per tooth set, so nearby targets reuse them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .candidates import CandidateTable
+from .durability import stage_loads, stage_worst_damage
+from .model import DAMAGE_LIMIT_PCT, DurabilityContext
+
+CHUNK = 48
+ROOT_STEPS = 40
+LOG_WIDTH_TOLERANCE = 1e-8  # bracket on log(face width)
+LOG_DAMAGE_TOLERANCE = 1e-6  # stop when the durable end's damage is within 1e-6 (relative) of the limit
+ROOT_LIMIT_PCT = DAMAGE_LIMIT_PCT * (1.0 - 1e-9)  # stay durable when the design is re-analysed alone
+
+
+@dataclass
+class FaceWidthMemo:
+    """Lightest durable face widths per candidate row (NaN: not yet computed, inf: none within bounds)."""
+
+    fw1_in: np.ndarray
+    fw2_in: np.ndarray
+
+    @classmethod
+    def empty(cls, size: int) -> "FaceWidthMemo":
+        return cls(np.full(size, np.nan), np.full(size, np.nan))
+
+
+def _log_excess(load, context: DurabilityContext, log_face):
+    """log(worst damage / limit), floored so that regula falsi stays finite on hugely durable faces."""
+    worst = stage_worst_damage(load, context.steel, np.exp(log_face), context.bins.flank_masks)
+    return np.log(np.maximum(worst, 1e-30) / ROOT_LIMIT_PCT)
+
+
+def _lightest_durable(load, context: DurabilityContext, lower, upper) -> np.ndarray:
+    """Per design, the narrowest face width in [lower, upper] whose worst damage is at most 100 % (inf if none).
+
+    log(damage) is nearly linear in log(F) (damage ~ F^-1/b), so an Illinois regula falsi in
+    log-log converges in a few steps; the durable end of the bracket is returned.
+    """
+    f_low = _log_excess(load, context, np.log(lower))
+    f_high = _log_excess(load, context, np.log(upper))
+    result = np.where(f_low <= 0.0, lower, np.where(f_high <= 0.0, upper, np.inf))
+    idx = np.flatnonzero((f_low > 0.0) & (f_high <= 0.0))
+    if idx.size:
+        sub = type(load)(*(getattr(load, f)[idx] for f in load.__dataclass_fields__))
+        x_lo, x_hi, f_lo, f_hi = np.log(lower[idx]), np.log(upper[idx]), f_low[idx], f_high[idx]
+        side = np.zeros(idx.size)
+        for _ in range(ROOT_STEPS):
+            open_ = (x_hi - x_lo > LOG_WIDTH_TOLERANCE) & (f_hi < -LOG_DAMAGE_TOLERANCE)
+            if not np.any(open_):
+                break
+            x = (x_lo * f_hi - x_hi * f_lo) / (f_hi - f_lo)
+            x = np.where(np.isfinite(x) & (x > x_lo) & (x < x_hi), x, 0.5 * (x_lo + x_hi))
+            f = _log_excess(sub, context, x)
+            durable = (f <= 0.0) & open_
+            failed = (f > 0.0) & open_
+            f_lo = np.where(durable & (side < 0), 0.5 * f_lo, f_lo)  # Illinois: halve the stale end
+            f_hi = np.where(failed & (side > 0), 0.5 * f_hi, f_hi)
+            x_hi, f_hi = np.where(durable, x, x_hi), np.where(durable, f, f_hi)
+            x_lo, f_lo = np.where(failed, x, x_lo), np.where(failed, f, f_lo)
+            side = np.where(durable, -1.0, np.where(failed, 1.0, side))
+        result[idx] = np.clip(np.exp(x_hi), lower[idx], upper[idx])
+    return result
+
+
+def fill_face_widths(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarray, context: DurabilityContext) -> None:
+    """Compute the lightest durable face widths of ``rows`` that the memo lacks."""
+    todo = rows[np.isnan(memo.fw1_in[rows])]
+    if todo.size == 0:
+        return
+    stage1, stage2 = stage_loads(table.rows(todo), context.bins, context.steel, context.planets)
+    memo.fw1_in[todo] = _lightest_durable(stage1, context, table.fw1_bounds_in[0][todo], table.fw1_bounds_in[1][todo])
+    memo.fw2_in[todo] = _lightest_durable(stage2, context, table.fw2_bounds_in[0][todo], table.fw2_bounds_in[1][todo])
+
+
+@dataclass
+class ExactResult:
+    """The chosen row, its face widths and how many tooth sets were analysed."""
+
+    row: int | None
+    fw1_in: float = float("nan")
+    fw2_in: float = float("nan")
+    visited: int = 0
+    objective: float = float("inf")
+    considered: list[int] = field(default_factory=list)
+
+
+def branch_and_bound(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarray, context: DurabilityContext,
+                     penalty: np.ndarray | None = None) -> ExactResult:
+    """Lightest durable row among ``rows`` (plus an optional per-row penalty on the objective)."""
+    extra = np.zeros(rows.size) if penalty is None else penalty
+    bound = table.lightest_mass_kg[rows] + extra
+    order = np.argsort(bound, kind="stable")
+    best = ExactResult(row=None)
+    for start in range(0, rows.size, CHUNK):
+        chunk = order[start:start + CHUNK]
+        if bound[chunk[0]] >= best.objective:
+            break
+        fill_face_widths(table, memo, rows[chunk], context)
+        best.visited += chunk.size
+        selected = rows[chunk]
+        mass = table.mass_per_fw_kg_per_in[0][selected] * memo.fw1_in[selected] \
+            + table.mass_per_fw_kg_per_in[1][selected] * memo.fw2_in[selected]
+        objective = np.where(np.isfinite(mass), mass + extra[chunk], np.inf)
+        k = int(np.argmin(objective))
+        if objective[k] < best.objective:
+            best.row, best.objective = int(selected[k]), float(objective[k])
+            best.fw1_in, best.fw2_in = float(memo.fw1_in[selected[k]]), float(memo.fw2_in[selected[k]])
+    return best

@@ -1,0 +1,58 @@
+"""The gear train's self-description (SubsystemSpec)."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from importlib.metadata import PackageNotFoundError, version
+
+from evmdo.contracts import CategoricalVariable, IntegerVariable, OutputSpec, RealVariable, SubsystemSpec, TargetSpec
+
+from .candidates import DIAMETRAL_PITCHES, TEETH_MAX, TEETH_MIN
+
+SOLVERS = ["exact", "nomad"]
+
+
+def _version() -> str:
+    try:
+        return version("evmdo-geartrain")
+    except PackageNotFoundError:
+        return "0.0.0"
+
+
+def _teeth(name: str, gear: str) -> IntegerVariable:
+    return IntegerVariable(name=name, lower=TEETH_MIN, upper=TEETH_MAX, description=f"Number of teeth of {gear}.")
+
+
+@lru_cache(maxsize=1)
+def geartrain_spec() -> SubsystemSpec:
+    """Design variables, target and outputs of the gear train (thesis section 3.3.3, problem 4.11)."""
+    pitches = list(DIAMETRAL_PITCHES)
+    return SubsystemSpec(
+        name="geartrain",
+        version=_version(),
+        description="Two-stage stepped planetary per wheel: gear ratio, axle-pair mass, ring diameter, AGMA Miner damage.",
+        design_variables=[
+            CategoricalVariable(name="dp1", unit="1/in", levels=pitches, description="Diametral pitch of stage 1 (sun 1, planet 2)."),
+            CategoricalVariable(name="dp2", unit="1/in", levels=pitches, description="Diametral pitch of stage 2 (planet 3, ring 4)."),
+            _teeth("n1", "the sun (gear 1, input)"), _teeth("n2", "the stage-1 planet (gear 2)"),
+            _teeth("n3", "the stage-2 planet (gear 3)"), _teeth("n4", "the ring (gear 4)"),
+            RealVariable(name="fw1_in", unit="in", lower=0.0, upper=1.5, description="Face width of stage 1."),
+            RealVariable(name="fw2_in", unit="in", lower=0.0, upper=1.5, description="Face width of stage 2."),
+            CategoricalVariable(name="ring_output", levels=[True, False],
+                                description="True: the ring drives the wheel (carrier held); False: the carrier does (ring held)."),
+        ],
+        targets=[TargetSpec(name="gear_ratio_target", lower=1.0, upper=60.0, output="gear_ratio",
+                            description="Gear ratio asked by the system, met within +-SV_G (option ratio_slack).")],
+        outputs=[
+            OutputSpec(name="gear_ratio", description="Motor speed over wheel speed."),
+            OutputSpec(name="mass_kg", unit="kg", description="Mass of the axle's two gear trains (the thesis's m_gear)."),
+            OutputSpec(name="outer_diameter_in", unit="in", description="Outer diameter d_o of the ring."),
+            OutputSpec(name="bending_damage_pct", unit="%", size=4, description="Miner bending damage of gears 1-4 (worse flank)."),
+            OutputSpec(name="surface_damage_pct", unit="%", size=2, description="Miner pitting damage of stages 1-2 (worse member and flank)."),
+        ],
+        baseline_design={"dp1": 18, "dp2": 18, "n1": 18, "n2": 53, "n3": 19, "n4": 90,
+                         "fw1_in": 0.45, "fw2_in": 1.2, "ring_output": True},
+        example_targets={"gear_ratio_target": 13.947},
+        impossible_targets={"gear_ratio_target": 50.0},
+        solvers=SOLVERS,
+    )
