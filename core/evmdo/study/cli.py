@@ -1,0 +1,59 @@
+"""The ``evmdo study`` and ``evmdo report`` commands."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from ..cli.util import table
+from ..errors import InputError
+from ..plugins import EvmdoPluginManager
+from .config import load_study
+from .runner import run_study
+
+
+def render_outcome(result: dict) -> str:
+    baseline, best = result["baseline"], result["best"]
+    rows = []
+    for event in ("acceleration", "skidpad", "autocross", "endurance", "efficiency"):
+        base = baseline["events"].get(event, {}).get("score")
+        opt = best["events"].get(event, {}).get("score") if best else None
+        rows.append([event, f"{base:.2f}" if base is not None else "-", f"{opt:.2f}" if opt is not None else "-",
+                     f"{opt - base:+.2f}" if None not in (base, opt) else ""])
+    total_best = best["total_score"] if best else None
+    rows.append(["total", f"{baseline['total_score']:.2f}", f"{total_best:.2f}" if best else "-",
+                 f"{total_best - baseline['total_score']:+.2f}" if best else ""])
+    lines = [f"study {result['study']}: {result['evaluations']} evaluations "
+             f"({result['failed_evaluations']} failed, {result['replayed_evaluations']} replayed) "
+             f"in {result['wall_s']:.1f} s -> {result['run_dir']}",
+             table(rows, ["event", "baseline", "optimum", "change"])]
+    if best:
+        lines.append("optimal variables: " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
+                                                        for k, v in best["variables"].items()))
+    return "\n".join(lines)
+
+
+def run_study_command(args: argparse.Namespace, manager: EvmdoPluginManager):
+    overrides = list(args.overrides)
+    if args.budget is not None:
+        if args.budget < 1:
+            raise InputError("must be at least 1", key="--budget", value=args.budget)
+        overrides.append(f"budget={args.budget}")
+    if args.workers is not None and args.workers < 1:
+        raise InputError("must be at least 1", key="--workers", value=args.workers)
+    config, baseline = load_study(args.study_file, overrides)
+    run_dir = args.run_dir or Path("runs") / config.name
+    outcome = run_study(config, baseline, manager, run_dir, resume=args.resume, workers=args.workers,
+                        scheduler=args.scheduler, progress=not args.no_progress)
+    result = outcome.as_json()
+    if args.report:
+        from .report import write_report
+        result["report"] = str(write_report(run_dir, manager))
+    return result, render_outcome
+
+
+def run_report_command(args: argparse.Namespace, manager: EvmdoPluginManager):
+    from .report import write_report
+    path = write_report(args.run_dir, manager)
+    return {"report": str(path), "files": sorted(str(p) for p in path.parent.glob("*.png"))}, \
+        lambda r: f"report written to {r['report']} ({len(r['files'])} figures)"

@@ -1,0 +1,137 @@
+"""A vehicle-level study as a file: variables, how they drive the subsystems, the objective.
+
+The study file describes the system problem entirely, so a department's new plugin joins a
+study by adding a section, with no change to the core. ``extends`` merges a base file (the
+thesis's vehicle problem lives in ``examples/studies/vehicle_problem.yaml``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import Field, model_validator
+
+from ..contracts import EVENTS, Contract, DesignValue
+from ..errors import InputError
+from ..io import apply_overrides, load_yaml, parse_model
+
+EventName = Literal["acceleration", "skidpad", "autocross", "endurance", "efficiency"]
+
+
+class SystemVariable(Contract):
+    """A system-level design variable (an element of x_veh)."""
+
+    name: str = Field(..., description="Variable name, referenced by subsystem targets and powertrain settings.")
+    kind: Literal["real", "integer"] = Field("real", description="Real or integer.")
+    lower: float = Field(..., description="Lower bound, in the variable's unit.")
+    upper: float = Field(..., description="Upper bound, in the variable's unit.")
+    start: float = Field(..., description="Starting value of the system optimizer (the baseline's value).")
+    unit: str = Field("1", description="Physical unit.")
+    description: str = Field("", description="What the variable is.")
+
+    @model_validator(mode="after")
+    def _inside(self) -> "SystemVariable":
+        if not self.lower <= self.start <= self.upper:
+            raise ValueError(f"{self.name}: start {self.start} is outside [{self.lower}, {self.upper}]")
+        return self
+
+
+class SubsystemLinkConfig(Contract):
+    """How the system drives one subsystem role."""
+
+    plugin: str | None = Field(None, description="Subsystem plugin; by default named like the role (or the role without its _suffix).")
+    targets: dict[str, str | float] = Field(default_factory=dict, description="Target name -> system variable name or constant value.")
+    design_from: dict[str, str] = Field(default_factory=dict, description="Design variable -> system variable that sets it directly.")
+    fixed_design: dict[str, DesignValue] | None = Field(None, description="Freeze the subsystem to this design instead of optimising it.")
+    options: dict[str, Any] = Field(default_factory=dict, description="Subsystem options (slacks, limits, relaxations), validated by the plugin.")
+    solver: str | None = Field(None, description="Local optimizer; the plugin's default when omitted.")
+    budget: int | None = Field(None, ge=1, description="Local optimizer budget, for iterative solvers.")
+
+
+class SweepConfig(Contract):
+    """Run one study per fixed design of a role (the thesis's relaxed accumulator study)."""
+
+    role: str = Field(..., description="The role whose design is swept.")
+    designs: list[dict[str, DesignValue]] = Field(..., min_length=1, description="The fixed designs, one study each.")
+    labels: list[str] | None = Field(None, description="Names of the designs in reports (default: design 1, 2, ...).")
+
+
+class StudyConfig(Contract):
+    """A vehicle-level study."""
+
+    name: str = Field(..., description="Study name; the default run directory is runs/<name>.", pattern=r"^[A-Za-z0-9_.-]+$")
+    description: str = Field("", description="What the study reproduces or asks.")
+    baseline: str = Field(..., description="Vehicle file of the baseline, relative to the study file.")
+    objective: dict[EventName, float] = Field(..., min_length=1, description="Event -> weight; the objective is minus the weighted points.")
+    variables: list[SystemVariable] = Field(..., min_length=1, description="System variables x_veh.")
+    subsystems: dict[str, SubsystemLinkConfig] = Field(..., description="Role -> how the system drives it.")
+    powertrain: dict[str, str | float] = Field(default_factory=dict, description="PowertrainSettings field -> system variable name or constant.")
+    chassis: dict[str, Any] = Field(default_factory=dict, description="Simulator chassis overrides for every evaluated vehicle.")
+    simulator: str | None = Field(None, description="Lap simulator plugin (the only installed one when omitted).")
+    budget: int = Field(500, ge=1, description="System-level evaluation budget (NOMAD MAX_BB_EVAL).")
+    seed: int = Field(0, description="NOMAD seed; the same seed reproduces the run.")
+    workers: int = Field(1, ge=1, description="Local worker processes evaluating NOMAD blocks or swept studies.")
+    block_size: int | None = Field(None, ge=1, description="NOMAD block size (default: the number of workers).")
+    sweep: SweepConfig | None = Field(None, description="Run one study per fixed design of a role.")
+    thesis_reference: str | None = Field(None, description="Key of the thesis's published result this study reproduces (for reports).")
+
+    @model_validator(mode="after")
+    def _references(self) -> "StudyConfig":
+        names = {v.name for v in self.variables}
+        if len(names) != len(self.variables):
+            raise ValueError("variable names must be unique")
+        for role, link in self.subsystems.items():
+            for target, source in link.targets.items():
+                if isinstance(source, str) and source not in names:
+                    raise ValueError(f"subsystems.{role}.targets.{target}: unknown system variable {source!r}")
+            for design, source in link.design_from.items():
+                if source not in names:
+                    raise ValueError(f"subsystems.{role}.design_from.{design}: unknown system variable {source!r}")
+        for key, source in self.powertrain.items():
+            if isinstance(source, str) and source not in names:
+                raise ValueError(f"powertrain.{key}: unknown system variable {source!r}")
+        if self.sweep is not None and self.sweep.role not in self.subsystems:
+            raise ValueError(f"sweep.role: {self.sweep.role!r} is not one of the subsystems")
+        return self
+
+    @property
+    def events(self) -> list[str]:
+        return [e for e in EVENTS if e in self.objective]
+
+
+def _merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:
+    merged = dict(base)
+    for key, value in override.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def _load_with_extends(path: Path, seen: tuple[Path, ...] = ()) -> dict[str, Any]:
+    if path.resolve() in seen:
+        raise InputError("circular 'extends'", source=str(path), key="extends")
+    data = load_yaml(path)
+    parent = data.pop("extends", None)
+    if parent is None:
+        return data
+    if not isinstance(parent, str):
+        raise InputError("must be a file name", source=str(path), key="extends", value=parent)
+    base_path = (path.parent / parent)
+    base = _load_with_extends(base_path, seen + (path.resolve(),))
+    if "baseline" in base:  # a base's baseline is relative to the base file
+        base["baseline"] = str((base_path.parent / str(base["baseline"])).resolve())
+    return _merge(base, data)
+
+
+def load_study(path: str | Path, overrides: list[str] = ()) -> tuple[StudyConfig, Path]:
+    """Load and validate a study file; returns the config and the baseline vehicle file's path."""
+    path = Path(path)
+    data = apply_overrides(_load_with_extends(path), overrides, source=str(path))
+    config = parse_model(StudyConfig, data, str(path))
+    baseline = (path.parent / config.baseline)
+    if not baseline.is_file():
+        raise InputError("baseline vehicle file not found", source=str(path), key="baseline", value=config.baseline)
+    return config, baseline.resolve()

@@ -1,0 +1,95 @@
+"""The vehicle-level problem (eq. 4.1-4.5) built from a study file on the nested coordinator.
+
+Each evaluation sends targets to the subsystems, assembles the vehicle from their responses
+through the core's contracts, runs the lap simulator and returns minus the weighted points.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from typing import Any
+
+from ..atc import NestedATC, SubsystemLink
+from ..contracts import (CompetitionResult, DesignValue, Evaluation, IntegerVariable, PowertrainSettings, RealVariable,
+                         Response, VehicleAssembly, VehicleContribution)
+from ..errors import PluginError
+from ..plugins import EvmdoPluginManager
+from ..vehicle import plugin_for_role
+from .config import StudyConfig
+
+
+def weighted_score(result: CompetitionResult, weights: Mapping[str, float]) -> float:
+    total = 0.0
+    for event, weight in weights.items():
+        event_result = getattr(result.events, event)
+        if event_result is None:
+            raise PluginError(f"the simulator returned no result for event '{event}'")
+        total += weight * event_result.score
+    return total
+
+
+class VehicleAnalysis:
+    """Assembles the vehicle from subsystem responses and scores it (the system analysis)."""
+
+    def __init__(self, config: StudyConfig, links: list[SubsystemLink], simulator):
+        self.config = config
+        self.links = {link.role: link for link in links}
+        self.simulator = simulator
+        self._contributions: dict[str, VehicleContribution] = {}
+
+    def contribution(self, role: str, response: Response) -> VehicleContribution:
+        key = json.dumps([role, response.design], sort_keys=True, default=str)
+        cached = self._contributions.get(key)
+        if cached is None:
+            evaluation = Evaluation(design=response.design, outputs=response.outputs)
+            cached = self.links[role].subsystem.vehicle_contribution(evaluation, role)
+            if cached is None:
+                raise PluginError(f"{role}: subsystem '{response.subsystem}' contributes nothing to a vehicle")
+            if len(self._contributions) > 4096:
+                self._contributions.clear()
+            self._contributions[key] = cached
+        return cached
+
+    def assembly(self, x: Mapping[str, DesignValue], responses: Mapping[str, Response]) -> VehicleAssembly:
+        settings = {key: float(x[source]) if isinstance(source, str) else float(source)
+                    for key, source in self.config.powertrain.items()}
+        return VehicleAssembly(
+            components={role: self.contribution(role, r) for role, r in responses.items()},
+            powertrain=PowertrainSettings(**settings), chassis=dict(self.config.chassis),
+        )
+
+    def __call__(self, x: Mapping[str, DesignValue], responses: Mapping[str, Response]):
+        result = self.simulator.simulate(self.assembly(x, responses), self.config.events)
+        return -weighted_score(result, self.config.objective), {}, result
+
+
+def system_variables(config: StudyConfig) -> list[RealVariable | IntegerVariable]:
+    variables = []
+    for v in config.variables:
+        cls = IntegerVariable if v.kind == "integer" else RealVariable
+        bounds = (int(v.lower), int(v.upper)) if v.kind == "integer" else (v.lower, v.upper)
+        variables.append(cls(name=v.name, lower=bounds[0], upper=bounds[1], unit=v.unit, description=v.description))
+    return variables
+
+
+def build_problem(config: StudyConfig, manager: EvmdoPluginManager,
+                  fixed: Mapping[str, dict[str, Any]] | None = None) -> NestedATC:
+    """The nested ATC coordinator of a study; ``fixed`` freezes roles (a sweep's member)."""
+    links = []
+    for role, link_config in config.subsystems.items():
+        subsystem = plugin_for_role(role, {"plugin": link_config.plugin} if link_config.plugin else {}, manager)
+        fixed_design = (fixed or {}).get(role, link_config.fixed_design)
+        if fixed_design is not None:
+            fixed_design = subsystem.check_design(fixed_design)
+        links.append(SubsystemLink(
+            role=role, subsystem=subsystem, targets=dict(link_config.targets), design_from=dict(link_config.design_from),
+            fixed_design=fixed_design, options=dict(link_config.options), solver=link_config.solver,
+            budget=link_config.budget,
+        ))
+    simulator = manager.simulator(config.simulator)
+    return NestedATC(system_variables(config), links, VehicleAnalysis(config, links, simulator), seed=config.seed)
+
+
+def start_point(config: StudyConfig) -> dict[str, DesignValue]:
+    return {v.name: (int(v.start) if v.kind == "integer" else float(v.start)) for v in config.variables}

@@ -1,0 +1,42 @@
+"""Report of a sweep: one study per fixed design (tables 5.15 and 5.16 analogues)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from ..plugins import EvmdoPluginManager
+from .recorder import Recorder
+
+
+def write_sweep_report(run_dir: Path, manager: EvmdoPluginManager, top: int = 10) -> Path:
+    from .report import _fmt, _table, write_report
+
+    sweep = json.loads((run_dir / "sweep.json").read_text())
+    members = []
+    for label, member_dir in zip(sweep["labels"], sweep["members"]):
+        member_dir = Path(member_dir)
+        if not Recorder.exists(member_dir):
+            continue
+        recorder = Recorder(member_dir)
+        best, fixed = recorder.meta("best"), recorder.meta("fixed")
+        recorder.close()
+        if best is not None:
+            members.append((label, member_dir, best, fixed))
+            write_report(member_dir, manager)
+    members.sort(key=lambda m: -m[2]["total_score"])
+    events = ["acceleration", "skidpad", "autocross", "endurance", "efficiency"]
+    score_rows = [[label] + [best["events"][e]["score"] for e in events] + [best["total_score"]]
+                  for label, _, best, _ in members[:top]]
+    variable_names = list(members[0][2]["variables"]) if members else []
+    variable_rows = [[label] + [best["variables"][v] for v in variable_names] for label, _, best, _ in members[:top]]
+    design_rows = [[label, ", ".join(f"{k}={_fmt(v)}" for k, v in next(iter(fixed.values())).items())]
+                   for label, _, _, fixed in members[:top]]
+    parts = [f"# Sweep `{run_dir.name}`: {len(members)} member studies", "## Top designs by total score (table 5.15)",
+             _table(["design"] + events + ["total"], score_rows),
+             "## Their optimal variables (table 5.16)", _table(["design"] + variable_names, variable_rows),
+             "## The swept designs", _table(["design", "fixed design"], design_rows),
+             "Each member's own report: " + ", ".join(f"[{label}]({Path(d).name}/report.md)" for label, d, _, _ in members)]
+    path = run_dir / "report.md"
+    path.write_text("\n\n".join(parts) + "\n")
+    return path

@@ -1,0 +1,180 @@
+"""Running a study: baseline, NOMAD over the system variables, recording, resume, parallelism."""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..errors import InputError
+from ..io import load_yaml
+from ..optimize import nomad_minimize
+from ..plugins import EvmdoPluginManager
+from ..vehicle import assemble_vehicle
+from .config import StudyConfig
+from .parallel import make_executor
+from .problem import build_problem, start_point, weighted_score
+from .recorder import Recorder, point_key
+
+
+@dataclass
+class StudyOutcome:
+    """What a finished study found; ``as_json`` is what ``evmdo study --json`` prints."""
+
+    name: str
+    run_dir: Path
+    baseline: dict[str, Any]
+    best: dict[str, Any] | None
+    evaluations: int
+    failed_evaluations: int
+    wall_s: float
+    replayed: int = 0
+    stop_reason: str = ""
+    members: list["StudyOutcome"] = field(default_factory=list)
+
+    def as_json(self) -> dict[str, Any]:
+        data = {"study": self.name, "run_dir": str(self.run_dir), "baseline": self.baseline, "best": self.best,
+                "evaluations": self.evaluations, "failed_evaluations": self.failed_evaluations,
+                "replayed_evaluations": self.replayed, "wall_s": round(self.wall_s, 3), "stop_reason": self.stop_reason}
+        if self.members:
+            data["members"] = [m.as_json() for m in self.members]
+        return data
+
+
+def vehicle_summary(variables: dict[str, Any], result, weights: dict[str, float]) -> dict[str, Any]:
+    events = result.model_dump(exclude={"traces", "energy_per_lap_Wh"})["events"]
+    return {"variables": variables, "events": {k: v for k, v in events.items() if v is not None},
+            "total_score": result.total_score, "objective_score": weighted_score(result, weights)}
+
+
+def evaluate_baseline(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager) -> dict[str, Any]:
+    assembly = assemble_vehicle(load_yaml(baseline_path), manager, str(baseline_path))
+    result = manager.simulator(config.simulator).simulate(assembly, None)
+    return vehicle_summary(start_point(config), result, config.objective)
+
+
+def _progress(enabled: bool, total: int, name: str):
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+    progress = Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                        TextColumn("best {task.fields[best]}"), TimeElapsedColumn(), TimeRemainingColumn(),
+                        console=Console(stderr=True), disable=not enabled, transient=False)
+    task = progress.add_task(name, total=total, best="-")
+    return progress, task
+
+
+def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager, run_dir: Path, *,
+               resume: bool = False, workers: int | None = None, scheduler: str | None = None,
+               progress: bool = True, fixed: dict[str, dict] | None = None) -> StudyOutcome:
+    """Run one study (no sweep) into ``run_dir``."""
+    started = time.perf_counter()
+    if Recorder.exists(run_dir) and not resume:
+        raise InputError("holds a recorded run; pass --resume to continue it or choose another --run-dir",
+                         source=str(run_dir))
+    recorder = Recorder(run_dir)
+    recorder.set_meta("config", config.model_dump(mode="json"))
+    recorder.set_meta("baseline_path", str(baseline_path))
+    recorder.set_meta("fixed", fixed or {})
+    coordinator = build_problem(config, manager, fixed)
+    names = coordinator.constraint_names
+    recorder.set_meta("constraint_names", names)
+    baseline = evaluate_baseline(config, baseline_path, manager)
+    recorder.set_meta("baseline", baseline)
+    recorded = recorder.recorded()
+    replayed = 0
+    executor = make_executor(coordinator.evaluate, workers or config.workers, scheduler)
+    bar, task = _progress(progress, config.budget, config.name)
+    best_score = -math.inf
+
+    def batch(points: list[list[float]]):
+        nonlocal replayed, best_score
+        results: list = [None] * len(points)
+        fresh = []
+        for index, point in enumerate(points):
+            previous = recorded.get(point_key(point))
+            if previous is None:
+                fresh.append(index)
+                continue
+            replayed += 1
+            objective, constraints, error = previous
+            results[index] = None if error else (objective, constraints)
+        evaluations = executor.map([coordinator.decode(points[i]) for i in fresh]) if fresh else []
+        for index, evaluation in zip(fresh, evaluations):
+            recorder.record(points[index], evaluation, names)
+            results[index] = coordinator.blackbox_result(evaluation)
+        for result in results:
+            if result is not None and all(c <= 0 for c in result[1]):
+                best_score = max(best_score, -result[0])
+        bar.update(task, advance=len(points), best=f"{best_score:.2f}" if best_score > -math.inf else "-")
+        return results
+
+    lower, upper, types = coordinator.bounds()
+    try:
+        with bar:
+            nomad = nomad_minimize(None, coordinator.encode(start_point(config)), lower, upper, input_types=types,
+                                   n_constraints=len(names), budget=config.budget, seed=config.seed, batch=batch,
+                                   block_size=config.block_size or max(1, executor.workers))
+    finally:
+        executor.close()
+    best = _final_best(config, coordinator, recorder, manager)
+    recorder.set_meta("best", best)
+    total, failed = recorder.counts()
+    wall = time.perf_counter() - started
+    recorder.set_meta("finished", {"wall_s": wall, "stop_reason": nomad.stop_reason, "replayed": replayed,
+                                   "nomad_failures": nomad.failures[:20]})
+    recorder.close()
+    return StudyOutcome(config.name, run_dir, baseline, best, total, failed, wall, replayed, nomad.stop_reason)
+
+
+def _final_best(config, coordinator, recorder: Recorder, manager) -> dict[str, Any] | None:
+    """The best feasible point, re-simulated on all five events for the report."""
+    row = recorder.best()
+    if row is None:
+        return None
+    evaluation = coordinator.evaluate(row["x"])
+    assembly = coordinator.analysis.assembly(evaluation.x, evaluation.responses)
+    result = manager.simulator(config.simulator).simulate(assembly, None)
+    summary = vehicle_summary(row["x"], result, config.objective)
+    summary["subsystems"] = {role: {"design": r.design, "outputs": r.outputs, "feasible": r.feasible,
+                                    "constraints": r.constraints} for role, r in evaluation.responses.items()}
+    summary["evaluation_id"] = row["id"]
+    return summary
+
+
+def _member(args) -> StudyOutcome:
+    config, baseline_path, run_dir, resume, fixed = args
+    from ..plugins import EvmdoPluginManager
+    return run_single(config, baseline_path, EvmdoPluginManager(), run_dir, resume=resume, workers=1,
+                      progress=False, fixed=fixed)
+
+
+def run_study(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager, run_dir: Path, *,
+              resume: bool = False, workers: int | None = None, scheduler: str | None = None,
+              progress: bool = True) -> StudyOutcome:
+    """Run a study; a sweep runs one member study per fixed design, in parallel across workers."""
+    if config.sweep is None:
+        return run_single(config, baseline_path, manager, run_dir, resume=resume, workers=workers,
+                          scheduler=scheduler, progress=progress)
+    started = time.perf_counter()
+    sweep = config.sweep
+    labels = sweep.labels or [f"design_{i + 1}" for i in range(len(sweep.designs))]
+    member_config = config.model_copy(update={"sweep": None, "workers": 1})
+    jobs = [(member_config.model_copy(update={"name": f"{config.name}-{label}"}), baseline_path, run_dir / label,
+             resume, {sweep.role: design}) for label, design in zip(labels, sweep.designs)]
+    executor = make_executor(_member, workers or config.workers, scheduler)
+    try:
+        members = executor.map(jobs)
+    finally:
+        executor.close()
+    ranked = sorted(members, key=lambda m: -(m.best["objective_score"] if m.best else -math.inf))
+    run_dir.mkdir(parents=True, exist_ok=True)
+    (run_dir / "sweep.json").write_text(json.dumps({"labels": labels, "members": [str(m.run_dir) for m in members]}))
+    top = ranked[0]
+    return StudyOutcome(config.name, run_dir, top.baseline, top.best, sum(m.evaluations for m in members),
+                        sum(m.failed_evaluations for m in members), time.perf_counter() - started,
+                        sum(m.replayed for m in members), "sweep finished", members=ranked)
