@@ -1,0 +1,107 @@
+"""Aerodynamic loads on a speed grid, with ride heights from the heave springs (Hooke's law).
+
+The aero department's :class:`AeroMap` gives C_L*A, C_D*A and the front downforce share against
+speed and front/rear ride heights. Ride heights fall as downforce compresses the heave springs,
+which changes the coefficients: the fixed point is solved once per speed on a grid, vectorised,
+and the simulator only interpolates the result (the map is never queried per track segment).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from evmdo.contracts import AeroMap
+
+from .parameters import ChassisParameters
+
+FIXED_POINT_ITERATIONS = 50
+FIXED_POINT_TOLERANCE_MM = 1e-4
+
+
+def _axis_weights(grid: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Lower index and fraction of ``values`` on ``grid`` (clamped; a length-1 axis gives index 0)."""
+    if grid.size == 1:
+        return np.zeros(values.shape, dtype=int), np.zeros(values.shape)
+    clamped = np.clip(values, grid[0], grid[-1])
+    index = np.clip(np.searchsorted(grid, clamped) - 1, 0, grid.size - 2)
+    return index, (clamped - grid[index]) / (grid[index + 1] - grid[index])
+
+
+def interpolate_map(grid: np.ndarray, axes: tuple[np.ndarray, np.ndarray, np.ndarray],
+                    speed_mps: np.ndarray, front_mm: np.ndarray, rear_mm: np.ndarray) -> np.ndarray:
+    """Trilinear interpolation of one coefficient grid [speed, front, rear]."""
+    (i, fi), (j, fj), (k, fk) = (_axis_weights(axis, value) for axis, value in zip(axes, (speed_mps, front_mm, rear_mm)))
+    i1 = np.minimum(i + 1, grid.shape[0] - 1)
+    j1 = np.minimum(j + 1, grid.shape[1] - 1)
+    k1 = np.minimum(k + 1, grid.shape[2] - 1)
+    result = np.zeros(np.shape(speed_mps))
+    for ii, wi in ((i, 1 - fi), (i1, fi)):
+        for jj, wj in ((j, 1 - fj), (j1, fj)):
+            for kk, wk in ((k, 1 - fk), (k1, fk)):
+                result = result + wi * wj * wk * grid[ii, jj, kk]
+    return result
+
+
+def axle_heave_rate(spring_stiffness_Npm: float, motion_ratio: float) -> float:
+    """Wheel-centre heave rate of one axle, N/m: k MR^2 with MR = spring travel per wheel travel."""
+    return spring_stiffness_Npm * motion_ratio**2
+
+
+@dataclass(frozen=True)
+class AeroTable:
+    """Converged aero coefficients on a speed grid; loads at any speed by interpolation."""
+
+    speed_mps: np.ndarray
+    downforce_area_m2: np.ndarray
+    drag_area_m2: np.ndarray
+    front_share: np.ndarray
+    ride_height_front_mm: np.ndarray
+    ride_height_rear_mm: np.ndarray
+    air_density_kgpm3: float
+
+    def dynamic_pressure_factor(self, speed_mps: np.ndarray) -> np.ndarray:
+        return 0.5 * self.air_density_kgpm3 * np.asarray(speed_mps) ** 2
+
+    def downforce_N(self, speed_mps):
+        return self.dynamic_pressure_factor(speed_mps) * np.interp(speed_mps, self.speed_mps, self.downforce_area_m2)
+
+    def drag_N(self, speed_mps):
+        return self.dynamic_pressure_factor(speed_mps) * np.interp(speed_mps, self.speed_mps, self.drag_area_m2)
+
+    def front_downforce_share(self, speed_mps):
+        return np.interp(speed_mps, self.speed_mps, self.front_share)
+
+
+def constant_map(chassis: ChassisParameters) -> AeroMap:
+    """The aero used when the vehicle has no aero component (thesis baseline, neutral attitude)."""
+    return AeroMap.constant(chassis.default_downforce_area_m2, chassis.default_drag_area_m2,
+                            chassis.default_front_downforce_share, source="lapsim default (no aero component)")
+
+
+def solve_aero_table(aero_map: AeroMap, chassis: ChassisParameters, speed_mps: np.ndarray) -> AeroTable:
+    """Solve ride height <-> downforce at every grid speed (damped fixed point, vectorised)."""
+    axes = (np.asarray(aero_map.speed_mps), np.asarray(aero_map.ride_height_front_mm), np.asarray(aero_map.ride_height_rear_mm))
+    lift, drag, share = (np.asarray(getattr(aero_map, name), dtype=float)
+                         for name in ("downforce_area_m2", "drag_area_m2", "front_downforce_share"))
+    rate_front = axle_heave_rate(chassis.heave_spring_stiffness_front_Npm, chassis.heave_motion_ratio_front)
+    rate_rear = axle_heave_rate(chassis.heave_spring_stiffness_rear_Npm, chassis.heave_motion_ratio_rear)
+    q = 0.5 * aero_map.air_density_kgpm3 * speed_mps**2
+    front = np.full(speed_mps.shape, aero_map.static_ride_height_front_mm)
+    rear = np.full(speed_mps.shape, aero_map.static_ride_height_rear_mm)
+    iterations = 1 if lift.shape[1] == lift.shape[2] == share.shape[1] == share.shape[2] == 1 else FIXED_POINT_ITERATIONS
+    for _ in range(iterations):
+        downforce = q * interpolate_map(lift, axes, speed_mps, front, rear)
+        front_share = interpolate_map(share, axes, speed_mps, front, rear)
+        new_front = aero_map.static_ride_height_front_mm - 1000.0 * downforce * front_share / rate_front
+        new_rear = aero_map.static_ride_height_rear_mm - 1000.0 * downforce * (1 - front_share) / rate_rear
+        change = max(np.max(np.abs(new_front - front)), np.max(np.abs(new_rear - rear)))
+        damping = 1.0 if iterations == 1 else 0.5  # damped: the ride height <-> downforce loop can overshoot
+        front, rear = front + damping * (new_front - front), rear + damping * (new_rear - rear)
+        if change < FIXED_POINT_TOLERANCE_MM:
+            break
+    return AeroTable(speed_mps=speed_mps, downforce_area_m2=interpolate_map(lift, axes, speed_mps, front, rear),
+                     drag_area_m2=interpolate_map(drag, axes, speed_mps, front, rear),
+                     front_share=interpolate_map(share, axes, speed_mps, front, rear),
+                     ride_height_front_mm=front, ride_height_rear_mm=rear, air_density_kgpm3=aero_map.air_density_kgpm3)

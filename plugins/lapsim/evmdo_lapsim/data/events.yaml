@@ -1,0 +1,12 @@
+# Event definitions (thesis sections 3.1 and 3.4) and the solver's numerical settings.
+skidpad_radius_m: 9.125
+endurance_laps: 16
+endurance_standing_laps: 2        # one at the start and one after the driver change at half distance
+track_resolution_m: 0.5           # autocross and endurance segment length
+# Grids of the precomputed acceleration tables a(v, a_y).
+speed_step_mps: 0.5
+lateral_step_mps2: 0.5
+aero_speed_step_mps: 1.0
+# Motor load spectrum bins (torque negative when regenerating).
+spectrum_torque_edges_Nm: {start: -24.0, stop: 24.0, step: 2.0}
+spectrum_speed_edges_rpm: {start: 0.0, stop: 20000.0, step: 1000.0}

@@ -1,0 +1,121 @@
+"""Precomputed performance of one vehicle: acceleration tables and steady-state speeds.
+
+Rather than solving eq. 3.13 and 3.14 per segment, the simulator tabulates, vectorised over a
+speed x lateral-acceleration grid, the maximum driving acceleration (tires, motor torque at
+speed, rpm, power and battery limits) and the maximum braking deceleration (brakes saturate the
+tires). Any segment's limits are then a bilinear lookup at (v, v^2 |kappa|). The steady-state
+cornering capability a_y,max(v) inverts to the maximum speed for any curvature.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .forces import brake_capability, drive_capability, speed_state, steady_lateral_capability
+from .vehicle import VehicleModel
+
+
+@dataclass(frozen=True)
+class AccelerationTable:
+    """Acceleration on a regular (speed, lateral acceleration) grid, flattened row-major for lookups."""
+
+    speed_step_mps: float
+    lateral_step_mps2: float
+    speed_count: int
+    lateral_count: int
+    values: list[float]
+
+    @classmethod
+    def tabulate(cls, speed_grid: np.ndarray, lateral_grid: np.ndarray, grid: np.ndarray) -> "AccelerationTable":
+        return cls(speed_step_mps=float(speed_grid[1] - speed_grid[0]), lateral_step_mps2=float(lateral_grid[1] - lateral_grid[0]),
+                   speed_count=speed_grid.size, lateral_count=lateral_grid.size, values=grid.ravel().tolist())
+
+    def lookup(self, speed_mps: np.ndarray, lateral_mps2: np.ndarray) -> np.ndarray:
+        """Vectorised bilinear lookup (the solver inlines the same arithmetic on floats)."""
+        grid = np.asarray(self.values).reshape(self.speed_count, self.lateral_count)
+        x = np.clip(np.asarray(speed_mps) / self.speed_step_mps, 0, self.speed_count - 1 - 1e-9)
+        y = np.clip(np.asarray(lateral_mps2) / self.lateral_step_mps2, 0, self.lateral_count - 1 - 1e-9)
+        i, j = x.astype(int), y.astype(int)
+        fx, fy = x - i, y - j
+        return ((1 - fx) * (1 - fy) * grid[i, j] + fx * (1 - fy) * grid[i + 1, j]
+                + (1 - fx) * fy * grid[i, j + 1] + fx * fy * grid[i + 1, j + 1])
+
+
+@dataclass(frozen=True)
+class SteadyStateLimits:
+    """Steady-state cornering capability against speed and the vehicle's top speed."""
+
+    speed_mps: np.ndarray
+    lateral_capability_mps2: np.ndarray
+    top_speed_mps: float
+
+    def max_speed(self, curvature_1pm: np.ndarray) -> np.ndarray:
+        """Largest steady speed on each curvature (eq. 3.13), m/s.
+
+        kappa_max(v) = a_y,max(v) / v^2 falls with speed; its running minimum is inverted in
+        x = 1/v^2, where a constant-friction car is exactly linear.
+        """
+        speed = self.speed_mps[1:]
+        curvature_capability = np.minimum.accumulate(self.lateral_capability_mps2[1:] / speed**2)
+        inverse_square = 1.0 / speed**2
+        x = np.interp(np.abs(curvature_1pm), curvature_capability[::-1], inverse_square[::-1])
+        return np.minimum(1.0 / np.sqrt(x), self.top_speed_mps)
+
+
+@dataclass(frozen=True)
+class Performance:
+    """One vehicle at one power limit: what the solver needs."""
+
+    vehicle: VehicleModel
+    power_limit_W: float
+    drive: AccelerationTable
+    brake: AccelerationTable
+    steady: SteadyStateLimits
+
+
+def speed_grid(vehicle: VehicleModel, step_mps: float) -> np.ndarray:
+    count = math.ceil(vehicle.rpm_limited_speed_mps / step_mps) + 2
+    return np.arange(count) * step_mps
+
+
+def steady_state_limits(vehicle: VehicleModel, speeds: np.ndarray, power_limit_W: float) -> SteadyStateLimits:
+    lateral = steady_lateral_capability(vehicle, speed_state(vehicle, speeds), power_limit_W)
+    top = vehicle.rpm_limited_speed_mps
+    unpowered = np.nonzero((lateral < 0) & (speeds > 0) & (speeds < top))[0]
+    if unpowered.size:  # drag or power caps the top speed below the rpm limit
+        top = float(speeds[max(unpowered[0] - 1, 0)])
+    return SteadyStateLimits(speed_mps=speeds, lateral_capability_mps2=lateral, top_speed_mps=top)
+
+
+def lateral_grid(lateral_max_mps2: float, step_mps2: float) -> np.ndarray:
+    return np.arange(math.ceil(lateral_max_mps2 / step_mps2) + 2) * step_mps2
+
+
+def _grid_state(vehicle: VehicleModel, speeds: np.ndarray, lateral: np.ndarray):
+    """The speed state and lateral accelerations of every (speed, lateral) grid node, flattened."""
+    every_speed = np.repeat(speeds, lateral.size)
+    return speed_state(vehicle, every_speed), np.tile(lateral, speeds.size)
+
+
+def brake_table(vehicle: VehicleModel, speeds: np.ndarray, lateral: np.ndarray) -> AccelerationTable:
+    state, ay = _grid_state(vehicle, speeds, lateral)
+    return AccelerationTable.tabulate(speeds, lateral, brake_capability(vehicle, state, ay).reshape(speeds.size, lateral.size))
+
+
+def performance(vehicle: VehicleModel, power_limit_W: float, speed_step_mps: float, lateral_step_mps2: float,
+                brake: AccelerationTable | None = None) -> Performance:
+    """Tabulate a vehicle at a power limit (the brake table does not depend on it and can be shared)."""
+    power = min(power_limit_W, vehicle.battery.discharge_power_W)
+    speeds = speed_grid(vehicle, speed_step_mps)
+    steady = steady_state_limits(vehicle, speeds, power)
+    lateral = lateral_grid(float(steady.lateral_capability_mps2.max()) * 1.02, lateral_step_mps2)
+    state, ay = _grid_state(vehicle, speeds, lateral)
+    drive_grid, _ = drive_capability(vehicle, state, ay, power)
+    if brake is None:
+        brake = brake_table(vehicle, speeds, lateral)
+    return Performance(vehicle=vehicle, power_limit_W=power,
+                       drive=AccelerationTable.tabulate(speeds, lateral, drive_grid.reshape(speeds.size, lateral.size)),
+                       brake=brake, steady=steady)

@@ -1,0 +1,157 @@
+"""The five dynamic events (thesis section 3.4) on a prepared vehicle."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict
+
+from evmdo.contracts import AccelerationResult, AutocrossResult, EfficiencyResult, EnduranceResult, SkidpadResult, Trace
+
+from . import scoring
+from .energy import JOULE_PER_WH, SegmentEnergy, segment_energy
+from .envelope import Performance
+from .parameters import read_yaml
+from .solver import SpeedProfile, speed_profile
+
+
+class EdgeRange(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    start: float
+    stop: float
+    step: float
+
+    def edges(self) -> list[float]:
+        return np.arange(self.start, self.stop + 0.5 * self.step, self.step).tolist()
+
+
+class EventSettings(BaseModel):
+    """Event definitions and numerical settings (data/events.yaml)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    skidpad_radius_m: float
+    endurance_laps: int
+    endurance_standing_laps: int
+    track_resolution_m: float
+    speed_step_mps: float
+    lateral_step_mps2: float
+    aero_speed_step_mps: float
+    spectrum_torque_edges_Nm: EdgeRange
+    spectrum_speed_edges_rpm: EdgeRange
+
+
+@lru_cache(maxsize=1)
+def event_settings() -> EventSettings:
+    return EventSettings.model_validate(read_yaml("events.yaml"))
+
+
+@dataclass
+class Run:
+    """One solved run over a track: speeds, envelopes and energy per segment."""
+
+    lengths_m: np.ndarray
+    curvature_1pm: np.ndarray
+    profile: SpeedProfile
+    energy: SegmentEnergy
+
+    @property
+    def time_s(self) -> float:
+        return float(self.energy.time_s.sum())
+
+    def net_energy_Wh(self) -> float:
+        return float(self.energy.battery_out_J.sum() - self.energy.battery_in_J.sum()) / JOULE_PER_WH
+
+    def trace(self) -> Trace:
+        distance = np.concatenate([[0.0], np.cumsum(self.lengths_m)])
+        pad = lambda values: np.append(values, values[-1]).tolist()  # noqa: E731 - per-node from per-segment
+        return Trace(distance_m=distance.tolist(), speed_mps=self.profile.speed_mps.tolist(),
+                     steady_state_speed_mps=self.profile.steady_state_mps.tolist(),
+                     braking_speed_mps=self.profile.braking_mps.tolist(),
+                     ax_mps2=pad(self.energy.ax_mps2), ay_mps2=pad(self.energy.ay_mps2))
+
+
+def regeneration_cap_W(performance: Performance) -> float:
+    """Largest battery power regeneration may return (see ``regeneration_limit`` in vehicle.yaml)."""
+    vehicle = performance.vehicle
+    if vehicle.chassis.regeneration_limit == "power_limit":
+        return performance.power_limit_W
+    return vehicle.battery.charge_power_W
+
+
+def solve_run(performance: Performance, track, start_speed_mps: float, closed: bool, merge: Run | None = None) -> Run:
+    lengths = np.asarray(track.segment_length_m, dtype=float)
+    curvature = np.asarray(track.curvature_1pm, dtype=float)
+    profile = speed_profile(performance, lengths, curvature, start_speed_mps, closed, merge.profile if merge else None)
+    energy = segment_energy(performance.vehicle, profile.speed_mps, lengths, curvature, regeneration_cap_W(performance))
+    return Run(lengths_m=lengths, curvature_1pm=curvature, profile=profile, energy=energy)
+
+
+def acceleration(performance: Performance, track) -> tuple[AccelerationResult, Run]:
+    """75 m from a standing start (thesis 3.4.1)."""
+    run = solve_run(performance, track, 0.0, closed=False)
+    return AccelerationResult(time_s=run.time_s, top_speed_kmh=float(run.profile.speed_mps[-1]) * 3.6,
+                              score=scoring.acceleration_score(run.time_s)), run
+
+
+def skidpad(performance: Performance, radius_m: float) -> tuple[SkidpadResult, Trace]:
+    """Steady-state speed on the r = 9.125 m circle (thesis 3.4.2)."""
+    speed = float(performance.steady.max_speed(np.array([1.0 / radius_m]))[0])
+    circumference = 2.0 * math.pi * radius_m
+    time = circumference / speed
+    trace = Trace(distance_m=[0.0, circumference], speed_mps=[speed, speed], steady_state_speed_mps=[speed, speed],
+                  braking_speed_mps=[speed, speed], ax_mps2=[0.0, 0.0], ay_mps2=[speed**2 / radius_m] * 2)
+    return SkidpadResult(time_s=time, speed_kmh=speed * 3.6, score=scoring.skidpad_score(time)), trace
+
+
+def autocross(performance: Performance, track) -> tuple[AutocrossResult, Run]:
+    """One lap from a standing start to the finish line (thesis 3.4.3)."""
+    run = solve_run(performance, track, 0.0, closed=False)
+    return AutocrossResult(time_s=run.time_s, score=scoring.autocross_score(run.time_s)), run
+
+
+@dataclass
+class EnduranceOutcome:
+    result: EnduranceResult
+    efficiency: EfficiencyResult
+    standing: Run
+    running: Run
+    lap_energy_Wh: list[float] = field(default_factory=list)
+
+
+def lap_sequence(laps: int, standing_laps: int) -> list[bool]:
+    """True for the standing laps: the start and after each driver change, evenly spaced."""
+    starts = {round(k * laps / standing_laps) for k in range(standing_laps)}
+    return [lap in starts for lap in range(laps)]
+
+
+def endurance(performance: Performance, track, settings: EventSettings) -> EnduranceOutcome:
+    """Two standing and fourteen running laps, stopped when the accumulator runs out (thesis 3.4.3)."""
+    closed = bool(getattr(track, "closed", True))
+    standing = solve_run(performance, track, 0.0, closed)
+    running = solve_run(performance, track, float(standing.profile.speed_mps[-1]), closed, merge=standing)
+    available_Wh = performance.vehicle.battery.energy_Wh
+    net_Wh, time_s, used_Wh, regen_Wh, drag_Wh, laps_done, lap_energy = 0.0, 0.0, 0.0, 0.0, 0.0, 0, []
+    for is_standing in lap_sequence(settings.endurance_laps, settings.endurance_standing_laps):
+        lap = standing if is_standing else running
+        if net_Wh + lap.net_energy_Wh() > available_Wh:
+            break
+        laps_done += 1
+        net_Wh += lap.net_energy_Wh()
+        time_s += lap.time_s
+        used_Wh += lap.energy.total_Wh("battery_out_J")
+        regen_Wh += lap.energy.total_Wh("battery_in_J")
+        drag_Wh += lap.energy.total_Wh("drag_J")
+        lap_energy.append(lap.net_energy_Wh())
+    finished = laps_done == settings.endurance_laps
+    average = time_s / laps_done if laps_done else math.inf
+    result = EnduranceResult(time_s=time_s if laps_done else math.inf, average_lap_s=average, laps_completed=laps_done,
+                             energy_used_Wh=used_Wh, energy_regenerated_Wh=regen_Wh, drag_losses_Wh=drag_Wh,
+                             energy_remaining_Wh=available_Wh - net_Wh,
+                             score=scoring.endurance_score(time_s, laps_done, settings.endurance_laps))
+    co2 = scoring.co2_per_lap_kg(net_Wh / laps_done) if laps_done else math.inf
+    # The rules score efficiency only for cars that finish the endurance.
+    efficiency = EfficiencyResult(co2_per_lap_kg=co2, score=scoring.efficiency_score(average, co2) if finished else 0.0)
+    return EnduranceOutcome(result=result, efficiency=efficiency, standing=standing, running=running, lap_energy_Wh=lap_energy)

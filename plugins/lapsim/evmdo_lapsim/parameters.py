@@ -1,0 +1,118 @@
+"""Chassis, tire and motor parameters: shipped defaults, overridden per vehicle.
+
+Defaults live in ``data/vehicle.yaml``, ``data/tire.yaml`` and ``data/motor.yaml``.
+``VehicleAssembly.chassis`` may override any of them with the same keys (``tire`` and ``motor``
+as nested mappings); unknown keys and bad values raise :class:`evmdo.errors.InputError`.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from evmdo.errors import InputError
+
+Vector3 = tuple[float, float, float]
+
+
+class _Parameters(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class TireParameters(_Parameters):
+    """Peak-force model of figure 3.7: mu(Fz) = mu_reference + sensitivity (Fz - fz_reference)."""
+
+    source: str = Field("", description="Where the coefficients come from.")
+    fz_reference_N: float = Field(..., gt=0, description="Load at which the reference friction applies, N.")
+    mu_x_reference: float = Field(..., gt=0, description="Peak longitudinal friction at the reference load, 1.")
+    mu_y_reference: float = Field(..., gt=0, description="Peak lateral friction at the reference load, 1.")
+    mu_x_load_sensitivity_1pN: float = Field(0.0, le=0, description="Change of mu_x per newton of load, 1/N (0 = none).")
+    mu_y_load_sensitivity_1pN: float = Field(0.0, le=0, description="Change of mu_y per newton of load, 1/N (0 = none).")
+
+
+class MotorParameters(_Parameters):
+    """One of the four identical wheel motors."""
+
+    source: str = Field("", description="Where the motor data come from.")
+    speed_limit_rpm: float = Field(..., gt=0, description="Maximum motor speed, rpm.")
+    torque_scale: float = Field(1.0, gt=0, description="Multiplier on the torque curve, 1.")
+    torque_curve_file: str = Field(..., description="CSV speed_rpm,torque_Nm; relative paths are in the package data.")
+    efficiency_map_file: str = Field(..., description="CSV efficiency grid torque x speed; relative paths are in the package data.")
+
+
+class ChassisParameters(_Parameters):
+    """Everything the simulator needs that no subsystem provides (table 3.1 and more)."""
+
+    wheel_base_m: float = Field(..., gt=0)
+    track_m: float = Field(..., gt=0)
+    lateral_load_transfer_front: float = Field(..., ge=0, le=1, description="Front share of lateral load transfer.")
+    heave_motion_ratio_front: float = Field(..., gt=0, description="Spring travel per unit wheel travel, front.")
+    heave_motion_ratio_rear: float = Field(..., gt=0, description="Spring travel per unit wheel travel, rear.")
+    heave_spring_stiffness_front_Npm: float = Field(..., gt=0)
+    heave_spring_stiffness_rear_Npm: float = Field(..., gt=0)
+    inverter_efficiency: float = Field(..., gt=0, le=1)
+    driver_mass_kg: float = Field(..., ge=0)
+    chassis_sprung_mass_kg: float = Field(..., ge=0, description="Sprung mass without accumulator and driver, kg.")
+    sprung_cog_m: Vector3
+    unsprung_base_mass_kg: float = Field(..., ge=0, description="Unsprung mass without the gear trains, kg.")
+    unsprung_cog_m: Vector3
+    wheel_loaded_radius_m: float = Field(..., gt=0)
+    gravity_mps2: float = Field(..., gt=0)
+    rolling_resistance_coefficient: float = Field(..., ge=0)
+    default_downforce_area_m2: float = Field(..., description="C_L*A without an aero component, m^2.")
+    default_drag_area_m2: float = Field(..., ge=0, description="C_D*A without an aero component, m^2.")
+    default_front_downforce_share: float = Field(..., ge=0, le=1)
+    regeneration_limit: Literal["charge_power", "power_limit"] = Field(
+        "charge_power", description="Cap on regenerated battery power: the accumulator's charge power or the vehicle power limit.")
+    tire: TireParameters
+    motor: MotorParameters
+
+
+@lru_cache(maxsize=64)
+def data_path(name: str) -> Path:
+    """A file shipped in ``evmdo_lapsim/data``, or ``name`` itself when it is a path that exists."""
+    candidate = Path(name)
+    if candidate.is_absolute() or candidate.exists():
+        return candidate
+    return Path(str(resources.files("evmdo_lapsim") / "data" / name))
+
+
+def read_yaml(name: str) -> dict[str, Any]:
+    path = data_path(name)
+    try:
+        return yaml.safe_load(path.read_text()) or {}
+    except (OSError, yaml.YAMLError) as error:
+        raise InputError(f"cannot read {path}: {error}") from None
+
+
+@lru_cache(maxsize=1)
+def _defaults() -> dict[str, Any]:
+    merged = read_yaml("vehicle.yaml")
+    merged["tire"] = read_yaml("tire.yaml")
+    merged["motor"] = read_yaml("motor.yaml")
+    return merged
+
+
+def _merge(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
+    merged = dict(base)
+    for key, value in overrides.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def chassis_parameters(overrides: dict[str, Any] | None = None) -> ChassisParameters:
+    """Shipped defaults with ``overrides`` (``VehicleAssembly.chassis``) applied."""
+    try:
+        return ChassisParameters.model_validate(_merge(_defaults(), overrides or {}))
+    except ValidationError as error:
+        first = error.errors()[0]
+        key = ".".join(str(part) for part in first["loc"])
+        raise InputError(f"{first['msg']} (got {first.get('input')!r})", source="vehicle chassis", key=key) from None

@@ -1,0 +1,120 @@
+"""The ``lapsim`` lap simulator: a fixed vehicle in, event results and points out."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from evmdo.contracts import EVENTS, CompetitionResult, EventResults, MotorLoadSpectrum, VehicleAssembly
+from evmdo.errors import InputError
+from evmdo.subsystem import LapSimulator
+
+from . import events as ev
+from .envelope import Performance, performance
+from .vehicle import VehicleModel, build_vehicle
+
+TrackLoader = Callable[..., object]
+
+
+def _default_track_loader(name: str, resolution_m: float | None = None):
+    try:
+        from .tracks import load_track
+    except ImportError as error:  # the track module is a separate piece of the plugin
+        raise InputError(f"the lapsim track module is not available ({error}); cannot load track '{name}'") from None
+    return load_track(name, resolution_m=resolution_m)
+
+
+class Prepared:
+    """A vehicle tabulated at the event and endurance power limits (shared brake table)."""
+
+    def __init__(self, assembly: VehicleAssembly, settings: ev.EventSettings):
+        self.vehicle: VehicleModel = build_vehicle(assembly, settings.aero_speed_step_mps)
+        steps = (settings.speed_step_mps, settings.lateral_step_mps2)
+        self.events: Performance = performance(self.vehicle, assembly.powertrain.power_limit_W, *steps)
+        endurance_limit = assembly.powertrain.endurance_power_limit_W
+        self.endurance: Performance = (self.events if endurance_limit == assembly.powertrain.power_limit_W
+                                       else performance(self.vehicle, endurance_limit, *steps, brake=self.events.brake))
+
+
+class LapSim(LapSimulator):
+    """Quasi-steady-state two-track lap simulation of the five FSAE dynamic events (thesis 3.4)."""
+
+    name = "lapsim"
+
+    def __init__(self, track_loader: TrackLoader | None = None, settings: ev.EventSettings | None = None):
+        self._load_track = track_loader or _default_track_loader
+        self.settings = settings or ev.event_settings()
+        self._tracks: dict[str, object] = {}
+
+    def track(self, event: str):
+        """The event's track, loaded once (autocross and endurance at the configured resolution)."""
+        if event not in self._tracks:
+            resolution = None if event == "acceleration" else self.settings.track_resolution_m
+            self._tracks[event] = self._load_track(event, resolution_m=resolution)
+        return self._tracks[event]
+
+    @staticmethod
+    def _selected(events: Sequence[str] | None) -> list[str]:
+        chosen = list(EVENTS) if events is None else list(events)
+        unknown = [name for name in chosen if name not in EVENTS]
+        if unknown:
+            raise InputError(f"unknown event(s) {unknown}; choose from {list(EVENTS)}", key="events")
+        return chosen
+
+    def simulate(self, assembly: VehicleAssembly, events: Sequence[str] | None = None, *, traces: bool = False) -> CompetitionResult:
+        """Simulate the chosen events (all five when None) and score them."""
+        chosen = self._selected(events)
+        prepared = Prepared(assembly, self.settings)
+        results, trace_map, lap_energy = {}, {}, None
+        if "acceleration" in chosen:
+            results["acceleration"], run = ev.acceleration(prepared.events, self.track("acceleration"))
+            trace_map["acceleration"] = run.trace() if traces else None
+        if "skidpad" in chosen:
+            results["skidpad"], trace_map["skidpad"] = ev.skidpad(prepared.events, self.settings.skidpad_radius_m)
+        if "autocross" in chosen:
+            results["autocross"], run = ev.autocross(prepared.events, self.track("autocross"))
+            trace_map["autocross"] = run.trace() if traces else None
+        if "endurance" in chosen or "efficiency" in chosen:
+            outcome = ev.endurance(prepared.endurance, self.track("endurance"), self.settings)
+            if "endurance" in chosen:
+                results["endurance"] = outcome.result
+            if "efficiency" in chosen:
+                results["efficiency"] = outcome.efficiency
+            if traces:
+                trace_map["endurance"] = _joined(outcome.standing.trace(), outcome.running.trace())
+                lap_energy = outcome.lap_energy_Wh
+        total = float(sum(result.score for result in results.values()))
+        return CompetitionResult(events=EventResults(**results), total_score=total,
+                                 traces={k: v for k, v in trace_map.items() if v is not None} if traces else None,
+                                 energy_per_lap_Wh=lap_energy)
+
+    def load_spectrum(self, assembly: VehicleAssembly, event: str = "autocross", repeat: int = 1) -> MotorLoadSpectrum:
+        """Time per motor torque x speed bin of the most loaded motor over ``repeat`` runs of ``event``."""
+        from .spectrum import load_spectrum
+
+        if event not in ("acceleration", "autocross", "endurance"):
+            raise InputError(f"no load spectrum for event '{event}'; use acceleration, autocross or endurance", key="event")
+        prepared = Prepared(assembly, self.settings)
+        table = prepared.endurance if event == "endurance" else prepared.events
+        closed = event == "endurance" and bool(getattr(self.track(event), "closed", True))
+        run = ev.solve_run(table, self.track(event), 0.0, closed=closed)
+        return load_spectrum(run, event, repeat, self.settings)
+
+    def write_plots(self, assembly: VehicleAssembly, result: CompetitionResult, directory: Path) -> list[Path]:
+        """Speed traces with their envelopes, a g-g diagram and energy per endurance lap (PNG files)."""
+        from .plots import write_plots
+
+        if not result.traces:
+            result = self.simulate(assembly, [name for name in EVENTS if getattr(result.events, name) is not None], traces=True)
+        return write_plots(result, Path(directory))
+
+
+def _joined(first, second):
+    """Two consecutive laps as one trace (distance continues)."""
+    offset = first.distance_m[-1]
+    data = first.model_dump()
+    for key, values in second.model_dump().items():
+        extra = [value + offset for value in values] if key == "distance_m" else values
+        data[key] = data[key] + extra
+    return type(first)(**data)
+
