@@ -42,10 +42,10 @@ elements:
   - {type: straight, length_m: 30}
   - {type: arc, radius_m: 11.5, angle_deg: 90, direction: left}
   - {type: arc, radius_m: 16, angle_deg: 90, direction: right}
-  - {type: straight, length_m: 25}
-  - {type: arc, radius_m: 9, angle_deg: 60, direction: left, label: chicane}
-  - {type: arc, radius_m: 9, angle_deg: 120, direction: right, label: chicane}
-  - {type: arc, radius_m: 9, angle_deg: 60, direction: left, label: chicane}
+  - {type: straight, length_m: 15}
+  - {type: arc, radius_m: 12, angle_deg: 45, direction: right}
+  - {type: arc, radius_m: 12, angle_deg: 45, direction: left}
+  - {type: straight, length_m: 15}
   - {type: arc, radius_m: 15, angle_deg: 90, direction: left}
   - {type: straight, length_m: 20}
   - {type: arc, radius_m: 7, angle_deg: 150, direction: right, label: hairpin}
