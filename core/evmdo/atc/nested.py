@@ -73,12 +73,16 @@ class SystemEvaluation:
 
 
 class NestedATC:
-    """Nested ATC: NOMAD over the system variables, local optimizers inside every evaluation."""
+    """Nested ATC: NOMAD over the system variables, local optimizers inside every evaluation.
+
+    ``constants`` are system quantities held fixed (merged into every point before the
+    targets are cascaded)."""
 
     def __init__(self, variables: Sequence[RealVariable | IntegerVariable | CategoricalVariable],
                  links: Sequence[SubsystemLink], analysis: SystemAnalysis, *, seed: int = 0,
-                 extra_constraints: Sequence[str] = ()):
+                 extra_constraints: Sequence[str] = (), constants: Mapping[str, DesignValue] | None = None):
         self.variables = list(variables)
+        self.constants = dict(constants or {})
         self.links = list(links)
         self.analysis = analysis
         self.seed = seed
@@ -121,7 +125,7 @@ class NestedATC:
     def evaluate(self, x: Mapping[str, DesignValue]) -> SystemEvaluation:
         """Cascade targets for ``x``, collect responses, run the system analysis. Never raises."""
         started = time.perf_counter()
-        x = dict(x)
+        x = {**self.constants, **x}
         targets = {link.role: link.targets_for(x, self.seed) for link in self.links}
         responses: dict[str, Response] = {}
         try:

@@ -215,13 +215,14 @@ def nomad_minimize(
         "DISPLAY_DEGREE 0",
         "QUAD_MODEL_SEARCH no",
         *(["DIRECTION_TYPE ORTHO 2N", "NM_SEARCH no"] if cheap_blackbox else []),
-        *([f"BB_MAX_BLOCK_SIZE {block_size}"] if batch is not None else []),
+        *([f"BB_MAX_BLOCK_SIZE {block_size}"] if batch is not None and block_size > 1 else []),
         *extra_parameters,
     ]
     evaluator = _Evaluator(blackbox, batch, n_constraints)
     points = ([float(v) for v in x0], [float(v) for v in lower], [float(v) for v in upper])
+    blocks = batch is not None and block_size > 1  # with blocks of one, NOMAD passes single points
     if isolate:
-        raw = _isolated(evaluator, *points, parameters, batch is not None)
+        raw = _isolated(evaluator, *points, parameters, blocks)
     else:
-        raw = _drive_nomad(evaluator, *points, parameters, batch is not None)
+        raw = _drive_nomad(evaluator, *points, parameters, blocks)
     return evaluator.result(raw)

@@ -73,6 +73,7 @@ class StudyConfig(Contract):
     seed: int = Field(0, description="NOMAD seed; the same seed reproduces the run.")
     workers: int = Field(1, ge=1, description="Local worker processes evaluating NOMAD blocks or swept studies.")
     block_size: int | None = Field(None, ge=1, description="NOMAD block size (default: the number of workers).")
+    fix: dict[str, float] = Field(default_factory=dict, description="System variables held at a value instead of optimised (e.g. the targets of a frozen subsystem).")
     sweep: SweepConfig | None = Field(None, description="Run one study per fixed design of a role.")
     thesis_reference: str | None = Field(None, description="Key of the thesis's published result this study reproduces (for reports).")
 
@@ -91,20 +92,34 @@ class StudyConfig(Contract):
         for key, source in self.powertrain.items():
             if isinstance(source, str) and source not in names:
                 raise ValueError(f"powertrain.{key}: unknown system variable {source!r}")
+        unknown = set(self.fix) - names
+        if unknown:
+            raise ValueError(f"fix: unknown system variable(s) {sorted(unknown)}")
+        if len(self.fix) == len(names):
+            raise ValueError("fix: at least one system variable must stay free")
         if self.sweep is not None and self.sweep.role not in self.subsystems:
             raise ValueError(f"sweep.role: {self.sweep.role!r} is not one of the subsystems")
         return self
+
+    @property
+    def free_variables(self) -> list[SystemVariable]:
+        return [v for v in self.variables if v.name not in self.fix]
 
     @property
     def events(self) -> list[str]:
         return [e for e in EVENTS if e in self.objective]
 
 
-def _merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:
+REPLACED_ON_EXTEND = {"objective"}  # an extending study's objective replaces the base's, never adds to it
+
+
+def _merge(base: dict[str, Any], override: dict[str, Any], top: bool = True) -> dict[str, Any]:
     merged = dict(base)
     for key, value in override.items():
-        if isinstance(value, dict) and isinstance(merged.get(key), dict):
-            merged[key] = _merge(merged[key], value)
+        if top and key in REPLACED_ON_EXTEND:
+            merged[key] = value
+        elif isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _merge(merged[key], value, top=False)
         else:
             merged[key] = value
     return merged

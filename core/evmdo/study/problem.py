@@ -66,7 +66,7 @@ class VehicleAnalysis:
 
 def system_variables(config: StudyConfig) -> list[RealVariable | IntegerVariable]:
     variables = []
-    for v in config.variables:
+    for v in config.free_variables:
         cls = IntegerVariable if v.kind == "integer" else RealVariable
         bounds = (int(v.lower), int(v.upper)) if v.kind == "integer" else (v.lower, v.upper)
         variables.append(cls(name=v.name, lower=bounds[0], upper=bounds[1], unit=v.unit, description=v.description))
@@ -88,8 +88,10 @@ def build_problem(config: StudyConfig, manager: EvmdoPluginManager,
             budget=link_config.budget,
         ))
     simulator = manager.simulator(config.simulator)
-    return NestedATC(system_variables(config), links, VehicleAnalysis(config, links, simulator), seed=config.seed)
+    return NestedATC(system_variables(config), links, VehicleAnalysis(config, links, simulator), seed=config.seed,
+                     constants=dict(config.fix))
 
 
 def start_point(config: StudyConfig) -> dict[str, DesignValue]:
-    return {v.name: (int(v.start) if v.kind == "integer" else float(v.start)) for v in config.variables}
+    """The free variables' starting values."""
+    return {v.name: (int(v.start) if v.kind == "integer" else float(v.start)) for v in config.free_variables}

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import time
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -54,7 +54,7 @@ def vehicle_summary(variables: dict[str, Any], result, weights: dict[str, float]
 def evaluate_baseline(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager) -> dict[str, Any]:
     assembly = assemble_vehicle(load_yaml(baseline_path), manager, str(baseline_path))
     result = manager.simulator(config.simulator).simulate(assembly, None)
-    return vehicle_summary(start_point(config), result, config.objective)
+    return vehicle_summary({**config.fix, **start_point(config)}, result, config.objective)
 
 
 def _progress(enabled: bool, total: int, name: str):
@@ -146,11 +146,9 @@ def _final_best(config, coordinator, recorder: Recorder, manager) -> dict[str, A
     return summary
 
 
-def _member(args) -> StudyOutcome:
+def _member(manager: EvmdoPluginManager, args) -> StudyOutcome:
     config, baseline_path, run_dir, resume, fixed = args
-    from ..plugins import EvmdoPluginManager
-    return run_single(config, baseline_path, EvmdoPluginManager(), run_dir, resume=resume, workers=1,
-                      progress=False, fixed=fixed)
+    return run_single(config, baseline_path, manager, run_dir, resume=resume, workers=1, progress=False, fixed=fixed)
 
 
 def run_study(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager, run_dir: Path, *,
@@ -166,7 +164,7 @@ def run_study(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMana
     member_config = config.model_copy(update={"sweep": None, "workers": 1})
     jobs = [(member_config.model_copy(update={"name": f"{config.name}-{label}"}), baseline_path, run_dir / label,
              resume, {sweep.role: design}) for label, design in zip(labels, sweep.designs)]
-    executor = make_executor(_member, workers or config.workers, scheduler)
+    executor = make_executor(functools.partial(_member, manager), workers or config.workers, scheduler)
     try:
         members = executor.map(jobs)
     finally:

@@ -1,0 +1,2 @@
+gear: {plugin: toy_gear, ratio: 10.0}
+powertrain: {endurance_power_limit_W: 60000}
