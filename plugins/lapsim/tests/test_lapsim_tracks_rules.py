@@ -16,8 +16,8 @@ COURSES = ["autocross", "endurance"]
 
 @pytest.fixture(scope="module")
 def designed():
-    return {name: (read_layout(layouts_dir() / f"{name}.yaml"),) + design_track(read_layout(layouts_dir() / f"{name}.yaml"))
-            for name in COURSES}
+    specs = {name: read_layout(layouts_dir() / f"{name}.yaml") for name in COURSES}
+    return {name: (spec,) + design_track(spec) for name, spec in specs.items()}
 
 
 def build(elements, closed=False, width_m=4.0, transition_m=3.0):

@@ -58,7 +58,8 @@ class TableFile:
         try:
             return float(text)
         except ValueError:
-            raise InputError(f"metadata '{key}' must be a number, got '{text}'", source=str(self.path), key=key) from None
+            raise InputError(f"metadata '{key}' must be a number, got '{text}'",
+                         source=str(self.path), key=key) from None
 
     def fail(self, message: str, row_index: int | None = None, column: str | None = None) -> InputError:
         """An InputError for this file, naming the row (file line) and column."""
@@ -75,7 +76,7 @@ def read_table(path: str | Path) -> TableFile:
         raise InputError(f"cannot read track file ({error})", source=str(path)) from None
     metadata: dict[str, str] = {}
     columns: list[str] | None = None
-    table: list[list[float]] = []
+    table: list[list[str]] = []
     rows: list[int] = []
     for number, raw in enumerate(lines, start=1):
         line = raw.strip()
@@ -92,15 +93,23 @@ def read_table(path: str | Path) -> TableFile:
             continue
         if line.startswith("#"):
             continue
-        cells = [cell.strip() for cell in line.split(",")]
+        cells = line.split(",")
         if len(cells) != len(columns):
             raise InputError(f"row {number}: expected {len(columns)} values ({','.join(columns)}), found {len(cells)}",
                              source=str(path))
-        table.append([_number(cell, path, number, columns[index]) for index, cell in enumerate(cells)])
+        table.append(cells)
         rows.append(number)
     if columns is None or not table:
         raise InputError("no header line and data rows found", source=str(path))
-    return TableFile(path, metadata, columns, np.array(table, dtype=float), np.array(rows))
+    try:  # fast path; the cell-by-cell pass below only runs to name a bad cell
+        values = np.array(table, dtype=float)
+        if np.all(np.isfinite(values)):
+            return TableFile(path, metadata, columns, values, np.array(rows))
+    except ValueError:
+        pass
+    values = np.array([[_number(cell.strip(), path, number, columns[index]) for index, cell in enumerate(cells)]
+                       for cells, number in zip(table, rows)])
+    return TableFile(path, metadata, columns, values, np.array(rows))
 
 
 def _number(cell: str, path: Path, row: int, column: str) -> float:

@@ -140,6 +140,6 @@ def check_self_clearance(track: Track, rules: dict, step_m: float = 1.0) -> list
 def check_course(track: Track, elements: list[Element], event: str, rules: dict | None = None) -> list[str]:
     """Every check above for one designed course."""
     rules = rules or load_rules()
-    return (check_width(track, rules) + check_straights(track, rules, event) + check_turns(elements, track.width_m, rules)
-            + check_slaloms(elements, rules) + check_closure(track) + check_open_ends(track, rules)
+    return (check_width(track, rules) + check_straights(track, rules, event)
+            + check_turns(elements, track.width_m, rules) + check_slaloms(elements, rules) + check_closure(track) + check_open_ends(track, rules)
             + check_self_clearance(track, rules))
