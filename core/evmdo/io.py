@@ -60,7 +60,9 @@ def apply_overrides(data: dict[str, Any], overrides: Iterable[str], source: str 
 
 def validation_message(error: ValidationError, source: str | None = None, prefix: str = "") -> InputError:
     """Turn the first pydantic error into a one-line :class:`InputError` naming file, key and value."""
-    first = error.errors()[0]
+    errors = error.errors()
+    # A misspelt key usually explains the other errors (a "missing" twin), so report it first.
+    first = next((e for e in errors if e.get("type") == "extra_forbidden"), errors[0])
     location = ".".join(str(part) for part in first.get("loc", ()))
     key = ".".join(p for p in (prefix, location) if p)
     value = first.get("input")

@@ -1,0 +1,76 @@
+"""The CLI: --json prints only JSON, bad input is one line with exit code 2 and no traceback."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from evmdo.cli.main import main
+from evmdo.io import apply_overrides
+
+
+def run_cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "evmdo.cli.main", *args], capture_output=True, text=True, timeout=300)
+
+
+def test_plugins_json_is_machine_readable():
+    result = run_cli("plugins", "--json")
+    assert result.returncode == 0, result.stderr
+    names = {row["name"] for row in json.loads(result.stdout)}
+    assert {"aero", "accumulator", "geartrain", "lapsim"} <= names
+
+
+def test_schema_exports_every_contract(tmp_path):
+    result = run_cli("schema", "--json")
+    schemas = json.loads(result.stdout)
+    for name in ("SubsystemSpec", "Targets", "Response", "AeroMap", "MotorLoadSpectrum", "StudyConfig"):
+        assert schemas[name]["additionalProperties"] is False
+        assert all("description" in field for field in schemas[name]["properties"].values()), name
+    assert main(["schema", "Targets", "--output", str(tmp_path)]) == 0
+    assert json.loads((tmp_path / "Targets.schema.json").read_text())["title"] == "Targets"
+
+
+@pytest.mark.parametrize("content, expected", [
+    (None, "file not found"),
+    ("aero: [unclosed", "malformed YAML"),
+    ("- a list", "expected a mapping"),
+])
+def test_bad_files_are_one_line_errors(tmp_path, content, expected):
+    path = tmp_path / "vehicle.yaml"
+    if content is not None:
+        path.write_text(content)
+    result = run_cli("lapsim", str(path))
+    assert result.returncode == 2
+    assert result.stderr.count("\n") == 1 and expected in result.stderr and "Traceback" not in result.stderr
+    assert str(path) in result.stderr
+
+
+def test_unknown_subsystem_is_one_line(tmp_path):
+    result = run_cli("subsystem", "suspension", "spec")
+    assert result.returncode == 2 and "no subsystem 'suspension'" in result.stderr and result.stderr.count("\n") == 1
+
+
+def test_study_errors_name_file_key_and_value(tmp_path):
+    study = tmp_path / "study.yaml"
+    study.write_text("name: s\nbaseline: nowhere.yaml\nobjective: {acceleration: 1}\nvariables: []\nsubsystems: {}\nbugdet: 3\n")
+    result = run_cli("study", str(study))
+    assert result.returncode == 2 and str(study) in result.stderr and "bugdet" in result.stderr
+
+
+def test_study_wrong_type_names_the_key(tmp_path):
+    study = tmp_path / "study.yaml"
+    study.write_text("extends: %s\nbudget: many\n" % (
+        __import__("pathlib").Path(__file__).parent / "data" / "toy_study.yaml"))
+    result = run_cli("study", str(study))
+    assert result.returncode == 2 and "budget" in result.stderr and "'many'" in result.stderr
+
+
+def test_overrides_set_nested_keys():
+    data = {"aero": {"alpha_f3_deg": 0}}
+    apply_overrides(data, ["aero.alpha_f3_deg=4", "powertrain.endurance_power_limit_W=70000"])
+    assert data == {"aero": {"alpha_f3_deg": 4}, "powertrain": {"endurance_power_limit_W": 70000}}
+
+
+def test_bad_override_is_an_input_error():
+    assert main(["lapsim", "examples/baseline.yaml", "--set", "novalue"]) == 2
