@@ -17,7 +17,7 @@ from .forces import electrical_power_W, longitudinal_capacity, speed_state, torq
 from .vehicle import VehicleModel
 
 JOULE_PER_WH = 3600.0
-CHARGE_ITERATIONS = 3
+CHARGE_ITERATIONS = 6
 
 
 def water_fill(demand_N: np.ndarray, limits_N: np.ndarray) -> np.ndarray:
@@ -38,6 +38,31 @@ def water_fill(demand_N: np.ndarray, limits_N: np.ndarray) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         overflow = np.where(total > 0, demand_N / total, 0.0) * limits_N
     return np.where(np.isinf(level), overflow, np.minimum(limits_N, level))
+
+
+def _cap_regeneration(vehicle: VehicleModel, state, forces: np.ndarray, power: np.ndarray, capped: np.ndarray,
+                      charge_power_W: float) -> tuple[np.ndarray, np.ndarray]:
+    """Scale regenerating forces so the recovered battery power equals the cap (secant on the scale).
+
+    Efficiency changes with torque, so the recovered power is not proportional to the scale;
+    the secant iteration converges in a few steps where plain rescaling crawls.
+    """
+    target = charge_power_W * (1.0 - 1e-9)
+    scale_old, recovered_old = np.ones(power.shape), -power
+    scale = np.where(capped, target / np.maximum(recovered_old, 1e-12), 1.0)
+    for _ in range(CHARGE_ITERATIONS):
+        power = electrical_power_W(vehicle, state, np.where(capped, forces * scale, forces))
+        recovered = -power
+        error = np.where(capped, recovered - target, 0.0)
+        if np.all(np.abs(error) <= 1e-7 * charge_power_W):
+            break
+        with np.errstate(divide="ignore", invalid="ignore"):
+            slope = (recovered - recovered_old) / (scale - scale_old)
+            step = np.where(capped & (slope > 0), error / slope, 0.0)
+        scale_old, recovered_old = scale, recovered
+        scale = np.clip(scale - step, 0.0, 1.0)
+    forces = np.where(capped, forces * scale, forces)
+    return forces, electrical_power_W(vehicle, state, forces)
 
 
 @dataclass(frozen=True)
@@ -74,17 +99,28 @@ def segment_energy(vehicle: VehicleModel, speeds_mps: np.ndarray, lengths_m: np.
     capacity = longitudinal_capacity(vehicle, wheel_loads(vehicle, state, ax, ay), ay)
     driving = water_fill(np.maximum(demand, 0.0), np.minimum(capacity, state.drive_limit_N))
     braking = np.maximum(-demand, 0.0)
-    regen = water_fill(braking, np.minimum(capacity, state.regen_limit_N))
-    regen = regen * np.minimum(braking / np.maximum(regen.sum(axis=0), 1e-12), 1.0)
-    for _ in range(CHARGE_ITERATIONS):  # efficiency changes with torque: rescale until under the charge power
-        recovered = -electrical_power_W(vehicle, state, -regen)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            regen = regen * np.where(recovered > charge_power_W, charge_power_W / recovered * (1 - 1e-9), 1.0)
+    regen_limits = np.minimum(capacity, state.regen_limit_N)
+    regen = water_fill(np.minimum(braking, regen_limits.sum(axis=0)), regen_limits)
     forces = np.where(demand > 0, driving, -regen)
     power = electrical_power_W(vehicle, state, forces)
+    capped = -power > charge_power_W
+    if capped.any():
+        forces, power = _cap_regeneration(vehicle, state, forces, power, capped, charge_power_W)
+    regen = np.maximum(-forces, 0.0)
     speed_rpm = state.motor_speed_rpm[[0, 0, 1, 1]]
     torque = forces / np.where(forces < 0, torque_to_force(vehicle, True), torque_to_force(vehicle))
     return SegmentEnergy(time_s=time, ax_mps2=ax, ay_mps2=ay, wheel_force_N=forces, motor_torque_Nm=torque,
                          motor_speed_rpm=speed_rpm, battery_out_J=np.maximum(power, 0.0) * time,
                          battery_in_J=np.maximum(-power, 0.0) * time, drag_J=state.drag_N * lengths_m,
                          rolling_J=state.rolling_N * lengths_m, friction_brake_J=(braking - regen.sum(axis=0)) * lengths_m)
+
+
+def joined(first: SegmentEnergy, second: SegmentEnergy) -> SegmentEnergy:
+    """Segments of ``first`` followed by those of ``second``."""
+    return SegmentEnergy(**{name: np.concatenate([getattr(first, name), getattr(second, name)], axis=-1)
+                            for name in SegmentEnergy.__dataclass_fields__})
+
+
+def tail(energy: SegmentEnergy, start: int) -> SegmentEnergy:
+    """Segments from ``start`` on."""
+    return SegmentEnergy(**{name: getattr(energy, name)[..., start:] for name in SegmentEnergy.__dataclass_fields__})

@@ -12,7 +12,7 @@ from pydantic import BaseModel, ConfigDict
 from evmdo.contracts import AccelerationResult, AutocrossResult, EfficiencyResult, EnduranceResult, SkidpadResult, Trace
 
 from . import scoring
-from .energy import JOULE_PER_WH, SegmentEnergy, segment_energy
+from .energy import JOULE_PER_WH, SegmentEnergy, joined, segment_energy, tail
 from .envelope import Performance
 from .parameters import read_yaml
 from .solver import SpeedProfile, speed_profile
@@ -85,7 +85,15 @@ def solve_run(performance: Performance, track, start_speed_mps: float, closed: b
     lengths = np.asarray(track.segment_length_m, dtype=float)
     curvature = np.asarray(track.curvature_1pm, dtype=float)
     profile = speed_profile(performance, lengths, curvature, start_speed_mps, closed, merge.profile if merge else None)
-    energy = segment_energy(performance.vehicle, profile.speed_mps, lengths, curvature, regeneration_cap_W(performance))
+    cap = regeneration_cap_W(performance)
+    if merge is None:
+        energy = segment_energy(performance.vehicle, profile.speed_mps, lengths, curvature, cap)
+    else:  # after the merge point the two runs are identical: reuse the earlier run's segments
+        differs = np.nonzero(profile.speed_mps != merge.profile.speed_mps)[0]
+        joined_at = int(differs[-1]) + 1 if differs.size else 0
+        head = segment_energy(performance.vehicle, profile.speed_mps[: joined_at + 1], lengths[:joined_at],
+                              curvature[:joined_at], cap)
+        energy = joined(head, tail(merge.energy, joined_at))
     return Run(lengths_m=lengths, curvature_1pm=curvature, profile=profile, energy=energy)
 
 

@@ -101,10 +101,11 @@ def electrical_power_W(vehicle: VehicleModel, state: SpeedState, wheel_forces: n
     return np.where(regenerating, mechanical * chain, mechanical / chain).sum(axis=0)
 
 
-def power_scale(vehicle: VehicleModel, state: SpeedState, wheel_forces: np.ndarray, power_limit_W: float) -> np.ndarray:
+def power_scale(vehicle: VehicleModel, state: SpeedState, wheel_forces: np.ndarray, power_limit_W: float,
+                scale: np.ndarray | float = 1.0, iterations: int = POWER_ITERATIONS) -> np.ndarray:
     """Common factor (<= 1) on the driving forces that holds battery power at ``power_limit_W``."""
-    scale = np.ones(state.speed_mps.shape)
-    for _ in range(POWER_ITERATIONS):
+    scale = np.broadcast_to(np.asarray(scale, dtype=float), state.speed_mps.shape)
+    for _ in range(iterations):
         power = electrical_power_W(vehicle, state, wheel_forces * scale)
         with np.errstate(divide="ignore", invalid="ignore"):
             scale = np.where(power > power_limit_W * (1 + 1e-9), scale * power_limit_W / power, scale)
@@ -125,6 +126,8 @@ def drive_capability(vehicle: VehicleModel, state: SpeedState, ay_mps2: np.ndarr
         forces = np.minimum(capacity, state.drive_limit_N)
         if iteration == LOAD_TRANSFER_ITERATIONS - 2:
             scale = power_scale(vehicle, state, forces, power_limit_W)
+        elif iteration == LOAD_TRANSFER_ITERATIONS - 1:  # loads moved with the scaled acceleration: refresh
+            scale = power_scale(vehicle, state, forces, power_limit_W, scale, iterations=1)
         forces = forces * scale
         ax = (forces.sum(axis=0) - state.resistance_N) / vehicle.mass_kg
     return ax, forces
