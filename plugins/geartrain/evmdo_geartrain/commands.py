@@ -1,0 +1,102 @@
+"""Plugin commands: ``evmdo subsystem geartrain durability|thesis|standin-spectrum``."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from evmdo.commands import PluginCommand
+from evmdo.errors import InputError
+
+from .data import data_path
+from .spectrum import DEFAULT_SPECTRUM
+
+GROUP = "geartrain"
+
+
+def _read_design(path: str | None) -> dict:
+    from .spec import geartrain_spec
+
+    if path is None:
+        return dict(geartrain_spec().baseline_design)
+    import yaml
+
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except FileNotFoundError:
+        raise InputError("file not found", source=path) from None
+    except yaml.YAMLError as error:
+        raise InputError(f"not valid YAML: {error}", source=path) from None
+    if not isinstance(data, dict):
+        raise InputError("a design file must be a mapping of variable names to values", source=path)
+    return data
+
+
+def _durability(args: argparse.Namespace) -> dict:
+    from .report import durability_table
+    from .subsystem import GeartrainSubsystem
+
+    options = {"material": args.material} if args.material else {}
+    if args.spectrum:
+        options["spectrum_path"] = args.spectrum
+    return durability_table(GeartrainSubsystem(), _read_design(args.design), options)
+
+
+def _render_durability(result: dict) -> str:
+    lines = [f"GR {result['gear_ratio']:.3f}, mass {result['mass_kg']:.3f} kg (axle pair), d_o {result['outer_diameter_in']:.3f} in"]
+    lines += [f"  {row['member']:<32} {row['damage_pct']:12.4g} %" for row in result["rows"]]
+    verdict = "durable" if result["durable"] else "NOT durable"
+    lines.append(f"{verdict}; critical: {result['critical']} at {result['critical_damage_pct']:.4g} %")
+    return "\n".join(lines)
+
+
+def _thesis(args: argparse.Namespace) -> list[dict]:
+    from .report import thesis_comparison
+    from .subsystem import GeartrainSubsystem
+
+    return thesis_comparison(GeartrainSubsystem(), solver=args.solver, budget=args.budget)
+
+
+def _render_thesis(rows: list[dict]) -> str:
+    lines = [f"{'design':<30} {'GR':>7} {'(print)':>7} {'m kg':>6} {'(print)':>7} {'critical':<30} {'D %':>9} "
+             f"{'opt m kg':>8} {'opt GR':>7}"]
+    for r in rows:
+        optimum = f"{r['optimum_mass_kg']:8.3f} {r['optimum_gear_ratio']:7.3f}" if "optimum_mass_kg" in r else ""
+        lines.append(f"{r['name']:<30} {r['gear_ratio']:7.3f} {r['printed_gear_ratio']:7.2f} {r['mass_kg']:6.3f} "
+                     f"{r['printed_mass_kg']:7.2f} {r['critical']:<30} {r['critical_damage_pct']:9.3g} {optimum}")
+    return "\n".join(lines)
+
+
+def _standin(args: argparse.Namespace) -> dict:
+    from .standin_spectrum import standin_spectrum
+
+    spectrum, lap_time_s = standin_spectrum(args.repeat)
+    output = Path(args.output) if args.output else data_path(DEFAULT_SPECTRUM)
+    output.write_text(spectrum.model_dump_json(indent=1) + "\n")
+    return {"output": str(output), "lap_time_s": lap_time_s, "repeat": spectrum.repeat, "source": spectrum.source}
+
+
+def geartrain_commands() -> list[PluginCommand]:
+    """The plugin's extra commands."""
+    def durability_arguments(parser: argparse.ArgumentParser) -> None:
+        parser.add_argument("design", nargs="?", help="DESIGN.yaml (the thesis baseline when omitted)")
+        parser.add_argument("--material", help="gear steel from data/materials.json")
+        parser.add_argument("--spectrum", help="MotorLoadSpectrum JSON file (packaged autocross x 440 when omitted)")
+
+    def thesis_arguments(parser: argparse.ArgumentParser) -> None:
+        parser.add_argument("--solver", default="exact", choices=["exact", "nomad"])
+        parser.add_argument("--budget", type=int, default=None, help="NOMAD evaluation budget")
+
+    def standin_arguments(parser: argparse.ArgumentParser) -> None:
+        parser.add_argument("--output", help=f"where to write (default: the packaged data/{DEFAULT_SPECTRUM})")
+        parser.add_argument("--repeat", type=int, default=None, help="autocross repetitions (default 440)")
+
+    return [
+        PluginCommand(group=GROUP, name="durability", help="Miner damage of every gear and stage of a design, and the critical one",
+                      add_arguments=durability_arguments, run=_durability, render=_render_durability),
+        PluginCommand(group=GROUP, name="thesis", help="Reproduce tables 5.2/5.7/5.13, check their durability, compare optima",
+                      add_arguments=thesis_arguments, run=_thesis, render=_render_thesis),
+        PluginCommand(group=GROUP, name="standin-spectrum",
+                      help="Regenerate the PROVISIONAL stand-in autocross x 440 load spectrum (point-mass lap)",
+                      add_arguments=standin_arguments, run=_standin, render=lambda r: f"wrote {r['output']} ({r['lap_time_s']:.2f} s per lap)"),
+    ]
