@@ -40,29 +40,29 @@ def water_fill(demand_N: np.ndarray, limits_N: np.ndarray) -> np.ndarray:
     return np.where(np.isinf(level), overflow, np.minimum(limits_N, level))
 
 
-def _cap_regeneration(vehicle: VehicleModel, state, forces: np.ndarray, power: np.ndarray, capped: np.ndarray,
+def _cap_regeneration(vehicle: VehicleModel, state, forces: np.ndarray, recovered: np.ndarray,
                       charge_power_W: float) -> tuple[np.ndarray, np.ndarray]:
-    """Scale regenerating forces so the recovered battery power equals the cap (secant on the scale).
+    """Scale regenerating forces [4, m] so the recovered battery power [m] meets the cap (secant on the scale).
 
     Efficiency changes with torque, so the recovered power is not proportional to the scale;
     the secant iteration converges in a few steps where plain rescaling crawls.
     """
     target = charge_power_W * (1.0 - 1e-9)
-    scale_old, recovered_old = np.ones(power.shape), -power
-    scale = np.where(capped, target / np.maximum(recovered_old, 1e-12), 1.0)
+    scale_old, recovered_old = np.ones(recovered.shape), recovered
+    scale = target / recovered
     for _ in range(CHARGE_ITERATIONS):
-        power = electrical_power_W(vehicle, state, np.where(capped, forces * scale, forces))
-        recovered = -power
-        error = np.where(capped, recovered - target, 0.0)
+        recovered = -electrical_power_W(vehicle, state, forces * scale)
+        error = recovered - target
         if np.all(np.abs(error) <= 1e-7 * charge_power_W):
             break
         with np.errstate(divide="ignore", invalid="ignore"):
             slope = (recovered - recovered_old) / (scale - scale_old)
-            step = np.where(capped & (slope > 0), error / slope, 0.0)
+            step = np.where(slope > 0, error / slope, 0.0)
         scale_old, recovered_old = scale, recovered
         scale = np.clip(scale - step, 0.0, 1.0)
-    forces = np.where(capped, forces * scale, forces)
-    return forces, electrical_power_W(vehicle, state, forces)
+    else:  # not converged in the allowed steps: report the power of the forces returned
+        recovered = -electrical_power_W(vehicle, state, forces * scale)
+    return forces * scale, -recovered
 
 
 @dataclass(frozen=True)
@@ -103,9 +103,10 @@ def segment_energy(vehicle: VehicleModel, speeds_mps: np.ndarray, lengths_m: np.
     regen = water_fill(np.minimum(braking, regen_limits.sum(axis=0)), regen_limits)
     forces = np.where(demand > 0, driving, -regen)
     power = electrical_power_W(vehicle, state, forces)
-    capped = -power > charge_power_W
-    if capped.any():
-        forces, power = _cap_regeneration(vehicle, state, forces, power, capped, charge_power_W)
+    capped = np.nonzero(-power > charge_power_W)[0]
+    if capped.size:
+        forces[:, capped], power[capped] = _cap_regeneration(vehicle, state.subset(capped), forces[:, capped],
+                                                             -power[capped], charge_power_W)
     regen = np.maximum(-forces, 0.0)
     speed_rpm = state.motor_speed_rpm[[0, 0, 1, 1]]
     torque = forces / np.where(forces < 0, torque_to_force(vehicle, True), torque_to_force(vehicle))

@@ -35,6 +35,10 @@ class SpeedState:
     drive_limit_N: np.ndarray        # [4, n] motor torque limit as tire force, driving
     regen_limit_N: np.ndarray        # [4, n] motor torque limit as tire force, regenerating
 
+    def subset(self, index: np.ndarray) -> "SpeedState":
+        """The state at a subset of the points (e.g. the segments where a cap binds)."""
+        return SpeedState(**{name: value[..., index] for name, value in self.__dict__.items()})
+
 
 def torque_to_force(vehicle: VehicleModel, regenerating: bool = False) -> np.ndarray:
     """Tire force per newton-metre of motor torque for each wheel [4, 1], 1/m (gear losses oppose the power flow)."""

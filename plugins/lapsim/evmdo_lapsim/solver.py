@@ -50,18 +50,23 @@ def backward_sweep(table: AccelerationTable, lengths: list[float], curvatures: l
             if i > imax:
                 i = imax
             fx = x - i
-            y = v * v * curvatures[s] * inv_da
-            j = int(y)
-            if j > jmax:
-                j = jmax
-            fy = y - j
-            if fy > 1.0:
-                fy = 1.0
-            r = i * nay + j
-            t00 = values[r]
-            t01 = values[r + 1]
-            t10 = values[r + nay]
-            b = t00 + fx * (t10 - t00) + fy * (t01 - t00 + fx * (values[r + nay + 1] - t10 - t01 + t00))
+            curvature = curvatures[s]
+            if curvature == 0.0:  # straight: a 1-D lookup along the zero-lateral column
+                r = i * nay
+                b = values[r] + fx * (values[r + nay] - values[r])
+            else:
+                y = v * v * curvature * inv_da
+                j = int(y)
+                if j > jmax:
+                    j = jmax
+                fy = y - j
+                if fy > 1.0:
+                    fy = 1.0
+                r = i * nay + j
+                t00 = values[r]
+                t01 = values[r + 1]
+                t10 = values[r + nay]
+                b = t00 + fx * (t10 - t00) + fy * (t01 - t00 + fx * (values[r + nay + 1] - t10 - t01 + t00))
             v = sqrt(v * v + 2.0 * b * lengths[s])
             if v > cap:
                 v = cap
@@ -94,18 +99,23 @@ def forward_sweep(table: AccelerationTable, lengths: list[float], curvatures: li
             if i > imax:
                 i = imax
             fx = x - i
-            y = v * v * curvatures[s] * inv_da
-            j = int(y)
-            if j > jmax:
-                j = jmax
-            fy = y - j
-            if fy > 1.0:
-                fy = 1.0
-            r = i * nay + j
-            t00 = values[r]
-            t01 = values[r + 1]
-            t10 = values[r + nay]
-            a = t00 + fx * (t10 - t00) + fy * (t01 - t00 + fx * (values[r + nay + 1] - t10 - t01 + t00))
+            curvature = curvatures[s]
+            if curvature == 0.0:  # straight: a 1-D lookup along the zero-lateral column
+                r = i * nay
+                a = values[r] + fx * (values[r + nay] - values[r])
+            else:
+                y = v * v * curvature * inv_da
+                j = int(y)
+                if j > jmax:
+                    j = jmax
+                fy = y - j
+                if fy > 1.0:
+                    fy = 1.0
+                r = i * nay + j
+                t00 = values[r]
+                t01 = values[r + 1]
+                t10 = values[r + nay]
+                a = t00 + fx * (t10 - t00) + fy * (t01 - t00 + fx * (values[r + nay + 1] - t10 - t01 + t00))
             v2 = v * v + 2.0 * a * lengths[s]
             v = sqrt(v2) if v2 > 0.0 else 0.0
             if v > cap:
