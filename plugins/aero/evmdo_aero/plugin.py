@@ -1,0 +1,19 @@
+"""evmdo entry point of the aero plugin: the subsystem and its ``train`` and ``plot`` commands."""
+
+from __future__ import annotations
+
+from evmdo.hookspecs import hookimpl
+
+from .commands import plot_command, train_command
+from .subsystem import AeroSubsystem
+
+
+@hookimpl
+def evmdo_register_subsystems(register) -> None:
+    register(AeroSubsystem())
+
+
+@hookimpl
+def evmdo_register_commands(register) -> None:
+    register(train_command())
+    register(plot_command())

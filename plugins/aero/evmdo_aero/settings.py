@@ -1,0 +1,50 @@
+"""Vehicle-side settings of the aero plugin, read from ``data/aero_settings.yaml``."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from importlib import resources
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class GridAxis(BaseModel):
+    """An evenly spaced axis of the aero map."""
+
+    model_config = ConfigDict(extra="forbid")
+    start: float
+    stop: float
+    points: int = Field(..., ge=2)
+
+    def values(self) -> np.ndarray:
+        return np.linspace(self.start, self.stop, self.points)
+
+
+class MapGrid(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    speed_mps: GridAxis
+    ride_height_front_mm: GridAxis
+    ride_height_rear_mm: GridAxis
+
+
+class AeroSettings(BaseModel):
+    """Static ride heights, reference state and map grid (see the YAML file for the reasons)."""
+
+    model_config = ConfigDict(extra="forbid")
+    static_ride_height_front_mm: float
+    static_ride_height_rear_mm: float
+    reference_speed_mps: float = Field(..., gt=0)
+    air_density_kgpm3: float = Field(..., gt=0)
+    map_grid: MapGrid
+
+    def reference_state(self) -> dict[str, float]:
+        return {"speed_mps": self.reference_speed_mps, "ride_height_front_mm": self.static_ride_height_front_mm,
+                "ride_height_rear_mm": self.static_ride_height_rear_mm}
+
+
+@lru_cache(maxsize=1)
+def load_settings() -> AeroSettings:
+    text = resources.files("evmdo_aero").joinpath("data", "aero_settings.yaml").read_text()
+    return AeroSettings.model_validate(yaml.safe_load(text))

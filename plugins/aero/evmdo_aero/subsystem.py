@@ -1,0 +1,140 @@
+"""The aero department as an evmdo subsystem: spec, evaluation at a state, aero map, optimizer."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+
+from evmdo.contracts import (
+    ROLE_AERO,
+    Evaluation,
+    OutputSpec,
+    RealVariable,
+    Response,
+    SubsystemSpec,
+    Targets,
+    TargetSpec,
+    VehicleContribution,
+)
+from evmdo.errors import InputError
+from evmdo.subsystem import Subsystem
+
+from .aeromap import build_aero_map
+from .settings import load_settings
+from .standin import ELEMENTS
+from .surrogate import AeroSurrogate
+
+STATE_KEYS = ("speed_mps", "ride_height_front_mm", "ride_height_rear_mm")
+ANGLE_BOUNDS_DEG = (-4.0, 4.0)
+STATE_RANGE_MARGIN = 0.02
+
+_ELEMENT_TEXT = {"alpha_f3_deg": "Angle of attack of the third front-wing element.",
+                 "alpha_r2_deg": "Angle of attack of the second rear-wing element.",
+                 "alpha_r3_deg": "Angle of attack of the third rear-wing element."}
+
+
+def _version() -> str:
+    try:
+        return metadata.version("evmdo-aero")
+    except metadata.PackageNotFoundError:
+        return "0.0.0"
+
+
+def build_spec() -> SubsystemSpec:
+    return SubsystemSpec(
+        name="aero", version=_version(),
+        description="External aerodynamics (thesis 3.3.1): Kriging surrogate of C_L A, C_D A and balance over angles, speed and ride heights.",
+        design_variables=[RealVariable(name=n, unit="deg", lower=ANGLE_BOUNDS_DEG[0], upper=ANGLE_BOUNDS_DEG[1],
+                                       description=_ELEMENT_TEXT[n]) for n in ELEMENTS],
+        targets=[
+            TargetSpec(name="drag_area_target_m2", unit="m^2", lower=1.0, upper=2.0, output="drag_area_m2", sense="at_most",
+                       description="Largest C_D A allowed at the reference state."),
+            TargetSpec(name="downforce_area_target_m2", unit="m^2", lower=3.0, upper=5.0, output="downforce_area_m2",
+                       sense="at_least", description="Smallest C_L A accepted at the reference state."),
+            TargetSpec(name="front_downforce_share_target", unit="1", lower=0.3, upper=0.7, output="front_downforce_share",
+                       sense="equal", description="Front axle share of downforce to match within options.share_tolerance."),
+        ],
+        outputs=[
+            OutputSpec(name="downforce_area_m2", unit="m^2", description="C_L A at the state, positive for downforce."),
+            OutputSpec(name="drag_area_m2", unit="m^2", description="C_D A at the state."),
+            OutputSpec(name="front_downforce_share", unit="1", description="Share of the downforce on the front axle."),
+            OutputSpec(name="downforce_N", unit="N", description="Downforce at the state's speed and the settings' air density."),
+            OutputSpec(name="drag_N", unit="N", description="Drag at the state's speed and the settings' air density."),
+        ],
+        baseline_design={n: 0.0 for n in ELEMENTS},
+        example_targets={"drag_area_target_m2": 1.53},
+        impossible_targets={"drag_area_target_m2": 1.2},
+        solvers=["nomad"],
+    )
+
+
+class AeroSubsystem(Subsystem):
+    """The aero subsystem on a persisted surrogate (the packaged one unless ``surrogate_path``)."""
+
+    def __init__(self, surrogate_path: str | Path | None = None):
+        self._spec = build_spec()
+        self._surrogate_path = surrogate_path
+        self._surrogate: AeroSurrogate | None = None
+
+    @property
+    def spec(self) -> SubsystemSpec:
+        return self._spec
+
+    @property
+    def surrogate(self) -> AeroSurrogate:
+        if self._surrogate is None:  # smt is slow to import: load on first use
+            self._surrogate = AeroSurrogate.load(self._surrogate_path)
+        return self._surrogate
+
+    def check_state(self, state: Mapping[str, float] | None) -> dict[str, float]:
+        """The state with defaults (reference speed, static ride heights), checked against the DOE's ranges."""
+        if state is not None and not isinstance(state, Mapping):
+            raise InputError(f"state must be a mapping of {list(STATE_KEYS)}, got {type(state).__name__}", key="state")
+        checked = load_settings().reference_state()
+        unknown = sorted(set(state or {}) - set(STATE_KEYS))
+        if unknown:
+            raise InputError(f"unknown state variable(s) {unknown}; accepted: {list(STATE_KEYS)}", key="state")
+        ranges = self.surrogate.document["input_ranges"]
+        for key, value in (state or {}).items():
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+                raise InputError(f"must be a finite number, got {value!r}", key=f"state.{key}", value=value)
+            lower, upper = ranges[key]
+            # Latin-hypercube samples stop just short of the bounds; allow that sliver, no real extrapolation
+            margin = STATE_RANGE_MARGIN * (upper - lower)
+            lower, upper = round(lower - margin, 6), round(upper + margin, 6)
+            if not lower <= value <= upper:
+                raise InputError(f"{value} is outside the surrogate's training range [{lower}, {upper}]", key=f"state.{key}", value=value)
+            checked[key] = float(value)
+        return checked
+
+    def evaluate(self, design: Mapping[str, float], state: Mapping[str, float] | None = None) -> Evaluation:
+        checked = self.check_design(design)
+        outputs = self.evaluate_many([checked], self.check_state(state))[0]
+        return Evaluation(design=checked, outputs=outputs, constraints={})
+
+    def evaluate_many(self, designs: list[Mapping[str, float]], state: Mapping[str, float]) -> list[dict[str, float]]:
+        """Outputs of already-checked designs at one checked state, in one surrogate call."""
+        points = np.array([[d[n] for n in ELEMENTS] + [state[k] for k in STATE_KEYS] for d in designs], dtype=float)
+        predicted = self.surrogate.predict(points)
+        dynamic_pressure = 0.5 * load_settings().air_density_kgpm3 * state["speed_mps"] ** 2
+        results = []
+        for i in range(len(designs)):
+            downforce, drag = float(predicted["downforce_area_m2"][i]), float(predicted["drag_area_m2"][i])
+            results.append({"downforce_area_m2": downforce, "drag_area_m2": drag,
+                            "front_downforce_share": float(predicted["front_downforce_share"][i]),
+                            "downforce_N": downforce * dynamic_pressure, "drag_N": drag * dynamic_pressure})
+        return results
+
+    def optimize(self, targets: Targets) -> Response:
+        from .optimizer import optimize_aero
+
+        return optimize_aero(self, targets)
+
+    def vehicle_contribution(self, evaluation: Evaluation, role: str) -> VehicleContribution | None:
+        if role != ROLE_AERO:
+            return None
+        design = self.check_design(evaluation.design)
+        return VehicleContribution(role=ROLE_AERO, aero_map=build_aero_map(self.surrogate, design))

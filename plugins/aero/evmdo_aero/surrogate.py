@@ -1,0 +1,171 @@
+"""The aero surrogate: one smt Kriging model per output, persisted as hyperparameters.
+
+smt warns that multi-output Kriging fails, so each output gets its own ``KRG``. What is
+persisted (``data/surrogate.json``) is small: each model's hyperparameters (theta, trend,
+kernel, nugget), a reference to the training CSV with its SHA-256, the hold-out errors and
+the versions that produced it. Loading reads the CSV and rebuilds every ``KRG`` with those
+hyperparameters fixed (smt's ``NoOp`` hyperparameter optimizer): a Cholesky factorisation
+per output, no likelihood optimisation.
+
+Predictions then use :class:`KrigingPredictor`, the same Kriging predictor as smt's
+(``y = mean + std * (f(x) beta + r(x) gamma)``) on the arrays taken from the rebuilt smt
+model, vectorised over many points and over tensor grids; the tests hold it equal to smt's
+``predict_values``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from evmdo.errors import InputError
+
+from .doe import INPUTS, OUTPUTS, read_doe
+
+FORMAT = "evmdo-aero-surrogate/1"
+PACKAGED_JSON = Path(__file__).parent / "data" / "surrogate.json"
+ENVIRONMENT_VARIABLE = "EVMDO_AERO_SURROGATE"
+
+
+def file_sha256(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def build_krg(inputs: np.ndarray, values: np.ndarray, *, theta: list[float] | None = None, poly: str = "constant",
+              corr: str = "squar_exp", nugget: float | None = None, n_start: int = 1, seed: int = 0):
+    """An smt ``KRG`` trained on one output; with ``theta`` its hyperparameters are fixed, not optimised."""
+    from smt.surrogate_models import KRG  # slow import: only when a model is built
+
+    options = dict(poly=poly, corr=corr, print_global=False, seed=seed)
+    if nugget is not None:
+        options["nugget"] = nugget
+    if theta is None:
+        options.update(theta0=[1e-1] * inputs.shape[1], n_start=n_start)
+    else:
+        options.update(theta0=list(theta), hyper_opt="NoOp", n_start=1)
+    model = KRG(**options)
+    model.set_training_values(inputs, values)
+    model.train()
+    return model
+
+
+@dataclass(frozen=True)
+class KrigingPredictor:
+    """The arrays of one trained smt KRG (squared-exponential kernel, constant or linear trend)."""
+
+    x_offset: np.ndarray
+    x_scale: np.ndarray
+    x_train_normalised: np.ndarray
+    y_mean: float
+    y_std: float
+    theta: np.ndarray
+    beta: np.ndarray
+    gamma: np.ndarray
+
+    @classmethod
+    def from_smt(cls, model) -> "KrigingPredictor":
+        if model.options["corr"] != "squar_exp" or model.options["poly"] not in ("constant", "linear"):
+            raise ValueError("KrigingPredictor supports squar_exp kernels with a constant or linear trend")
+        return cls(np.asarray(model.X_offset, float), np.asarray(model.X_scale, float), np.asarray(model.X_norma, float),
+                   float(np.ravel(model.y_mean)[0]), float(np.ravel(model.y_std)[0]), np.asarray(model.optimal_theta, float),
+                   np.ravel(model.optimal_par["beta"]), np.ravel(model.optimal_par["gamma"]))
+
+    def _trend(self, normalised: list[np.ndarray]) -> np.ndarray:
+        trend = self.beta[0]
+        for k, x in enumerate(normalised if len(self.beta) > 1 else []):
+            trend = trend + self.beta[1 + k] * x
+        return trend
+
+    def predict(self, points: np.ndarray) -> np.ndarray:
+        """Predictions at ``points`` (n x d)."""
+        normalised = (np.atleast_2d(points) - self.x_offset) / self.x_scale
+        squared = (normalised[:, None, :] - self.x_train_normalised[None, :, :]) ** 2
+        correlation = np.exp(-squared @ self.theta)
+        trend = self._trend(list(normalised.T))
+        return self.y_mean + self.y_std * (trend + correlation @ self.gamma)
+
+    def predict_grid(self, fixed: np.ndarray, axes: list[np.ndarray]) -> np.ndarray:
+        """Predictions on the tensor grid of ``axes`` (the last inputs) at ``fixed`` first inputs.
+
+        The kernel is a product over inputs, so the correlation with each training point is
+        the product of one factor per fixed input and one vector per axis: the grid costs one
+        contraction instead of a distance matrix over every grid point.
+        """
+        n_fixed = len(fixed)
+        fixed_normalised = (np.asarray(fixed, float) - self.x_offset[:n_fixed]) / self.x_scale[:n_fixed]
+        weight = self.gamma * np.exp(-((fixed_normalised - self.x_train_normalised[:, :n_fixed]) ** 2) @ self.theta[:n_fixed])
+        factors, axes_normalised = [], []
+        for j, axis in enumerate(axes, start=n_fixed):
+            normalised = (np.asarray(axis, float) - self.x_offset[j]) / self.x_scale[j]
+            axes_normalised.append(normalised)
+            factors.append(np.exp(-self.theta[j] * (normalised[:, None] - self.x_train_normalised[None, :, j]) ** 2))
+        letters = "abcdefgh"[: len(axes)]
+        spec = ",".join(["i"] + [f"{a}i" for a in letters]) + "->" + letters
+        correlated = np.einsum(spec, weight, *factors, optimize=True)
+        grids = np.meshgrid(*axes_normalised, indexing="ij")
+        trend = self._trend([np.full(grids[0].shape, v) for v in fixed_normalised] + grids)
+        return self.y_mean + self.y_std * (trend + correlated)
+
+
+class AeroSurrogate:
+    """The three per-output Kriging models of one DOE, rebuilt from a persisted JSON."""
+
+    def __init__(self, predictors: dict[str, KrigingPredictor], document: dict, training_csv: Path,
+                 smt_models: dict | None = None):
+        self.predictors = predictors
+        self.document = document
+        self.training_csv = training_csv
+        self.smt_models = smt_models or {}
+
+    @classmethod
+    def load(cls, path: str | Path | None = None) -> "AeroSurrogate":
+        """Rebuild from ``path`` (default: ``$EVMDO_AERO_SURROGATE`` or the packaged model), cached per file."""
+        path = Path(path or os.environ.get(ENVIRONMENT_VARIABLE) or PACKAGED_JSON).resolve()
+        return _load_cached(path, path.stat().st_mtime_ns if path.exists() else 0)
+
+    @property
+    def source(self) -> str:
+        data = self.document["training_data"]
+        return f"Kriging (smt {self.document['versions']['smt']}) on {data['path']} ({data['rows']} rows, sha256 {data['sha256'][:12]})"
+
+    def predict(self, points: np.ndarray) -> dict[str, np.ndarray]:
+        """Outputs at ``points`` (n x 6, columns as :data:`evmdo_aero.doe.INPUTS`)."""
+        points = np.atleast_2d(np.asarray(points, float))
+        return {name: predictor.predict(points) for name, predictor in self.predictors.items()}
+
+    def predict_grid(self, angles_deg, speed_mps, ride_height_front_mm, ride_height_rear_mm) -> dict[str, np.ndarray]:
+        """Outputs of one design over the speed x front x rear ride-height tensor grid."""
+        axes = [np.asarray(speed_mps, float), np.asarray(ride_height_front_mm, float), np.asarray(ride_height_rear_mm, float)]
+        return {name: p.predict_grid(np.asarray(angles_deg, float), axes) for name, p in self.predictors.items()}
+
+
+@lru_cache(maxsize=4)
+def _load_cached(path: Path, _mtime_ns: int) -> AeroSurrogate:
+    try:
+        document = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as error:
+        raise InputError(f"cannot read the aero surrogate: {error}", source=str(path)) from None
+    if document.get("format") != FORMAT:
+        raise InputError(f"format is {document.get('format')!r}, expected {FORMAT!r}", source=str(path), key="format")
+    csv_path = (path.parent / document["training_data"]["path"]).resolve()
+    if not csv_path.exists():
+        raise InputError(f"training data {csv_path} is missing", source=str(path), key="training_data.path")
+    if file_sha256(csv_path) != document["training_data"]["sha256"]:
+        raise InputError(f"{csv_path.name} changed since the surrogate was trained; run `evmdo subsystem aero train {csv_path}`",
+                         source=str(path), key="training_data.sha256")
+    inputs, outputs = read_doe(csv_path)
+    smt_models, predictors = {}, {}
+    for j, name in enumerate(OUTPUTS):
+        spec = document["models"][name]
+        model = build_krg(inputs, outputs[:, j], theta=spec["theta"], poly=spec["poly"], corr=spec["corr"], nugget=spec["nugget"])
+        smt_models[name], predictors[name] = model, KrigingPredictor.from_smt(model)
+    return AeroSurrogate(predictors, document, csv_path, smt_models)
+
+
+__all__ = ["AeroSurrogate", "KrigingPredictor", "build_krg", "INPUTS", "OUTPUTS", "PACKAGED_JSON"]
