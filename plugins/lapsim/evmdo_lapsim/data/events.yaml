@@ -4,8 +4,8 @@ endurance_laps: 16
 endurance_standing_laps: 2        # one at the start and one after the driver change at half distance
 track_resolution_m: 0.5           # autocross and endurance segment length
 # Grids of the precomputed acceleration tables a(v, a_y).
-speed_step_mps: 0.5
-lateral_step_mps2: 0.5
+speed_step_mps: 1.0
+lateral_step_mps2: 1.0
 aero_speed_step_mps: 1.0
 # Motor load spectrum bins (torque negative when regenerating).
 spectrum_torque_edges_Nm: {start: -24.0, stop: 24.0, step: 2.0}

@@ -6,7 +6,7 @@
 # skid-pad speed (see README). Replace with a team's own fit through VehicleAssembly.chassis.tire.
 source: "stand-in, calibrated to thesis tables 5.5/5.8 baseline"
 fz_reference_N: 700.0
-mu_x_reference: 1.4939
-mu_y_reference: 1.3813
+mu_x_reference: 1.4957
+mu_y_reference: 1.3815
 mu_x_load_sensitivity_1pN: -1.5e-4
 mu_y_load_sensitivity_1pN: -1.5e-4
