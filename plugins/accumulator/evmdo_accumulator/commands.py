@@ -1,0 +1,73 @@
+"""``evmdo subsystem accumulator sweep``: the design-space sweep on the command line."""
+
+from __future__ import annotations
+
+import argparse
+
+from evmdo.commands import PluginCommand
+from evmdo.errors import InputError
+
+from .problem import AccumulatorOptions
+from .sweep import DEFAULT_ENERGY_TARGETS_WH, DEFAULT_MIN_CHARGE_POWERS_W, grid, sweep
+
+
+def parse_grid(text: str, flag: str) -> list[float]:
+    """``start:stop:step`` (stop inclusive) or a comma-separated list of numbers."""
+    try:
+        if ":" in text:
+            start, stop, step = (float(part) for part in text.split(":"))
+            if step <= 0:
+                raise ValueError
+            return grid(start, stop, step)
+        return [float(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise InputError("expected start:stop:step with step > 0, or a comma-separated list", key=flag,
+                         value=text) from None
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--voltage-target", type=float, default=600.0, help="voltage target V_T, V (600)")
+    parser.add_argument("--relaxed", action="store_true", help="section 5.3 limits: +-100 V, length and width +20 %%")
+    parser.add_argument("--energy-targets", default=None,
+                        help=f"energy targets, Wh: start:stop:step or a list ({DEFAULT_ENERGY_TARGETS_WH[0]:g}:"
+                             f"{DEFAULT_ENERGY_TARGETS_WH[-1]:g}:100)")
+    parser.add_argument("--charge-powers", default=None,
+                        help=f"minimum charge powers, W: start:stop:step or a list ({DEFAULT_MIN_CHARGE_POWERS_W[0]:g}:"
+                             f"{DEFAULT_MIN_CHARGE_POWERS_W[-1]:g}:10000)")
+    parser.add_argument("--all", action="store_true", help="list every feasible design, not only the optima")
+
+
+def run(args: argparse.Namespace) -> dict:
+    options = AccumulatorOptions.relaxed() if args.relaxed else AccumulatorOptions()
+    energies = parse_grid(args.energy_targets, "--energy-targets") if args.energy_targets else None
+    powers = parse_grid(args.charge_powers, "--charge-powers") if args.charge_powers else None
+    result = sweep(args.voltage_target, energies, powers, options).to_dict()
+    if not getattr(args, "all", False):
+        result["feasible"] = []  # the count and the electrical designs stay; the long list only on request
+    return result
+
+
+def render(result: dict) -> str:
+    rows = result["feasible"] or result["optima"]
+    title = "feasible designs" if result["feasible"] else "distinct optima"
+    lines = [f"V_T = {result['voltage_target_V']:g} V +- {result['options']['voltage_slack_V']:g} V, "
+             f"L <= {result['options']['max_length_in']:g} in, W <= {result['options']['max_width_in']:g} in: "
+             f"{result['feasible_grid_points']} of {result['grid_points']} target combinations feasible",
+             f"{len(result['optima'])} distinct optima ({len(result['optima_electrical'])} electrical designs); "
+             f"{result['feasible_count']} distinct feasible designs ({len(result['feasible_electrical'])} electrical)",
+             f"{title}:",
+             f"{'cell':7} {'nCP':>3} {'nCMW':>4} {'nCML':>4} {'nMW':>3} {'nML':>3} {'nS':>4} {'E_d':>6} {'V_A':>6} "
+             f"{'P_dis W':>8} {'P_chg W':>8} {'E_A Wh':>7} {'m_A kg':>7} {'L in':>6} {'W in':>6}"]
+    for item in rows:
+        d, o = item["design"], item["outputs"]
+        lines.append(f"{d['cell']:7} {d['n_parallel']:3d} {d['n_bundles_width']:4d} {d['n_bundles_length']:4d} "
+                     f"{d['n_modules_width']:3d} {d['n_modules_length']:3d} {item['n_series']:4d} "
+                     f"{o['energy_density_Wh_per_in3']:6.2f} {o['voltage_V']:6.1f} {o['discharge_power_W']:8.0f} "
+                     f"{o['charge_power_W']:8.0f} {o['energy_Wh']:7.0f} {o['mass_kg']:7.2f} {o['length_in']:6.2f} "
+                     f"{o['width_in']:6.2f}")
+    return "\n".join(lines)
+
+
+SWEEP_COMMAND = PluginCommand(group="accumulator", name="sweep",
+                              help="full-factorial sweep of energy targets x minimum charge powers; distinct designs",
+                              add_arguments=add_arguments, run=run, render=render)

@@ -1,0 +1,95 @@
+"""NOMAD (MADS) on problem 4.6, for parity with the thesis.
+
+All six variables are integers: the cell type either as one integer index into the cell
+database (``nomad_cell_encoding: integer``; its neighbourhood is the database order, which
+means nothing physically) or by enumeration, one run per cell type on the five counts
+(``enumerate``, the budget split evenly). Constraints go to NOMAD normalised by their scales
+so that volts, watt-hours and inches weigh alike in the progressive barrier.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from evmdo.contracts import Targets
+from evmdo.optimize import nomad_minimize
+
+from .design_space import BOUNDS, COUNT_NAMES, DesignSpace
+from .exhaustive import SolverResult, local_objective
+from .penalty import penalised_targets
+from .problem import AccumulatorOptions, PackTargets, constraint_scales, design_constraints, target_constraints
+
+DEFAULT_BUDGET = 1000
+#: On an integer lattice MADS re-proposes cached points once its mesh is at the lattice; NOMAD
+#: counts those in MAX_EVAL, not MAX_BB_EVAL. Capping them keeps a converged run from spinning.
+CACHE_HIT_FACTOR = 4
+#: NOMAD 4's default poll (ORTHO N+1 QUAD) builds a quadratic model per iteration: with 11
+#: constraints it costs ~25x the whole run's blackbox time. 2N orthogonal directions do not.
+NOMAD_PARAMETERS = ("DIRECTION_TYPE ORTHO 2N",)
+
+
+def _blackbox(space: DesignSpace, targets: Targets, options: AccumulatorOptions, cell: int | None):
+    pack_targets = PackTargets.from_values(targets.values)
+    scales = constraint_scales(pack_targets, options)
+    penalised = penalised_targets(targets)
+
+    def index_of(x: list[float]) -> int:
+        position = ([int(round(x[0]))] if cell is None else [cell]) + [
+            int(round(v)) - BOUNDS[name][0] for v, name in zip(x if cell is not None else x[1:], COUNT_NAMES)]
+        return int(np.ravel_multi_index(position, space.shape))
+
+    def evaluate(x: list[float]) -> tuple[float, list[float]]:
+        index = index_of(x)
+        outputs, counts = space.outputs_at(index), space.counts_at(index)
+        g = design_constraints(outputs, counts, options)
+        g.update(target_constraints(outputs, pack_targets, options, penalised))
+        return float(local_objective(space, targets, index)), [float(v) / scales[name] for name, v in g.items()]
+
+    return evaluate, index_of
+
+
+def _start(space: DesignSpace, start_index: int, cell: int | None) -> list[float]:
+    design = space.design(start_index)
+    counts = [float(design[name]) for name in COUNT_NAMES]
+    return counts if cell is not None else [float(space.cells.index(design["cell"])), *counts]
+
+
+def _run(space: DesignSpace, targets: Targets, options: AccumulatorOptions, budget: int, seed: int,
+         start_index: int, cell: int | None) -> tuple[int | None, bool, int, list[str]]:
+    evaluate, index_of = _blackbox(space, targets, options, cell)
+    n_constraints = len(evaluate(_start(space, start_index, cell))[1])
+    lower = [float(BOUNDS[name][0]) for name in COUNT_NAMES]
+    upper = [float(BOUNDS[name][1]) for name in COUNT_NAMES]
+    if cell is None:
+        lower, upper = [0.0, *lower], [float(len(space.cells.names) - 1), *upper]
+    result = nomad_minimize(evaluate, _start(space, start_index, cell), lower, upper, input_types=["I"] * len(lower),
+                            n_constraints=n_constraints, budget=budget, seed=seed,
+                            extra_parameters=[f"MAX_EVAL {CACHE_HIT_FACTOR * budget}", *NOMAD_PARAMETERS])
+    point = result.x_best if result.x_best is not None else result.x_least_infeasible
+    return (index_of(point) if point is not None else None), result.feasible, result.evaluations, result.failures
+
+
+def solve_nomad(space: DesignSpace, targets: Targets, options: AccumulatorOptions, start_index: int) -> SolverResult:
+    """Best design NOMAD finds within ``targets.budget`` evaluations (seeded by ``targets.seed``)."""
+    budget = targets.budget or DEFAULT_BUDGET
+    if options.nomad_cell_encoding == "integer":
+        runs = [_run(space, targets, options, budget, targets.seed, start_index, None)]
+    else:
+        share = max(budget // len(space.cells.names), 1)
+        runs = [_run(space, targets, options, share, targets.seed + cell, start_index, cell)
+                for cell in range(len(space.cells.names))]
+    evaluations = sum(run[2] for run in runs)
+    failures = tuple(f for run in runs for f in run[3])
+    candidates = [(not feasible, index) for index, feasible, _, _ in runs if index is not None] or [(True, start_index)]
+    objective = local_objective(space, targets)
+    best = min(candidates, key=lambda c: (c[0], _violation(space, targets, options, c[1]) if c[0] else 0.0,
+                                          float(objective[c[1]])))
+    return SolverResult(best[1], float(objective[best[1]]), evaluations, None, failures)
+
+
+def _violation(space: DesignSpace, targets: Targets, options: AccumulatorOptions, index: int) -> float:
+    pack_targets = PackTargets.from_values(targets.values)
+    outputs, counts = space.outputs_at(index), space.counts_at(index)
+    g = design_constraints(outputs, counts, options)
+    g.update(target_constraints(outputs, pack_targets, options, penalised_targets(targets)))
+    scales = constraint_scales(pack_targets, options)
+    return float(sum(max(float(v), 0.0) / scales[name] for name, v in g.items()))

@@ -1,0 +1,127 @@
+"""Problem 4.6: the accumulator's constraints, options and targets, vectorised over designs.
+
+Read from the printed problem, whose count constraints carry sign typos:
+
+* ``n_CMW n_MW - 36 <= 0``: at most 36 bundles across the pack width;
+* ``-n_CMW n_MW - 48 <= 0`` and ``-n_CML n_ML - 48 <= 0`` are always true as printed; read as
+  one constraint, ``n_CML n_ML - 48 <= 0``: at most 48 bundles along the pack length (the
+  first of the two is a garbled duplicate of the second);
+* ``1 <= n_CML <= 24`` printed twice: the first is ``1 <= n_CMW <= 24``.
+
+The voltage and energy targets are equalities relaxed by +- SV_V and +- SV_E. Every
+constraint is in g <= 0 form, in its quantity's unit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import yaml
+from evmdo.errors import InputError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from .cells import DATA_DIRECTORY
+
+PROBLEM = yaml.safe_load((DATA_DIRECTORY / "problem.yaml").read_text())
+LIMITS = PROBLEM["limits"]
+DEFAULT_VOLTAGE_TARGET_V = float(PROBLEM["default_voltage_target_V"])
+
+#: Sums of data given to 1e-5 in land within this of a limit they meet exactly.
+ROUNDING_TOLERANCE = 1e-9
+
+
+class AccumulatorOptions(BaseModel):
+    """Plugin settings passed in ``Targets.options``; defaults are the thesis's (problem 4.6)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    voltage_slack_V: float = Field(LIMITS["voltage_slack_V"], ge=0, description="SV_V: allowed |V_A - V_T|, V.")
+    energy_slack_Wh: float = Field(LIMITS["energy_slack_Wh"], ge=0, description="SV_E: allowed |E_A - E_T|, Wh.")
+    max_length_in: float = Field(LIMITS["max_length_in"], gt=0, description="Pack length limit, in.")
+    max_width_in: float = Field(LIMITS["max_width_in"], gt=0, description="Pack width limit, in.")
+    max_height_in: float = Field(LIMITS["max_height_in"], gt=0, description="Pack height limit, in.")
+    min_discharge_power_W: float = Field(LIMITS["min_discharge_power_W"], ge=0, description="Discharge power the pack must deliver, W.")
+    max_bundles_width: int = Field(LIMITS["max_bundles_width"], ge=1, description="Limit on n_CMW n_MW.")
+    max_bundles_length: int = Field(LIMITS["max_bundles_length"], ge=1, description="Limit on n_CML n_ML.")
+    nomad_cell_encoding: str = Field("integer", pattern="^(integer|enumerate)$",
+                                     description="NOMAD only: the cell type as one integer variable, or one run per cell type.")
+
+    @classmethod
+    def relaxed(cls, **overrides: Any) -> "AccumulatorOptions":
+        """The relaxed study of section 5.3: +-100 V, length and width limits +20 %."""
+        factor = PROBLEM["relaxed"]["dimension_factor"]
+        values = {"voltage_slack_V": PROBLEM["relaxed"]["voltage_slack_V"],
+                  "max_length_in": LIMITS["max_length_in"] * factor, "max_width_in": LIMITS["max_width_in"] * factor}
+        return cls(**{**values, **overrides})
+
+    @classmethod
+    def parse(cls, options: dict[str, Any], source: str = "options") -> "AccumulatorOptions":
+        """Validate ``Targets.options``, raising :class:`InputError` naming the key."""
+        try:
+            return cls.model_validate(options or {})
+        except ValidationError as error:
+            first = error.errors()[0]
+            key = ".".join(str(part) for part in first["loc"])
+            raise InputError(first["msg"], source=source, key=key, value=first.get("input")) from None
+
+
+@dataclass(frozen=True)
+class PackTargets:
+    """Targets of problem 4.6; a missing energy or charge-power target imposes no constraint."""
+
+    voltage_target_V: float = DEFAULT_VOLTAGE_TARGET_V
+    energy_target_Wh: float | None = None
+    min_charge_power_W: float | None = None
+
+    @classmethod
+    def from_values(cls, values: dict[str, float]) -> "PackTargets":
+        return cls(voltage_target_V=values.get("voltage_target_V", DEFAULT_VOLTAGE_TARGET_V),
+                   energy_target_Wh=values.get("energy_target_Wh"), min_charge_power_W=values.get("min_charge_power_W"))
+
+
+def _snap(g: np.ndarray) -> np.ndarray:
+    return np.where(np.abs(g) < ROUNDING_TOLERANCE, 0.0, g)
+
+
+def design_constraints(outputs: dict[str, np.ndarray], counts: dict[str, np.ndarray],
+                       options: AccumulatorOptions) -> dict[str, np.ndarray]:
+    """Geometry, discharge power and count constraints: they do not depend on the targets."""
+    return {
+        "length_in": _snap(outputs["length_in"] - options.max_length_in),
+        "width_in": _snap(outputs["width_in"] - options.max_width_in),
+        "height_in": _snap(outputs["height_in"] - options.max_height_in),
+        "discharge_power_W": _snap(options.min_discharge_power_W - outputs["discharge_power_W"]),
+        "bundles_width": counts["n_bundles_width"] * counts["n_modules_width"] - float(options.max_bundles_width),
+        "bundles_length": counts["n_bundles_length"] * counts["n_modules_length"] - float(options.max_bundles_length),
+    }
+
+
+def target_constraints(outputs: dict[str, np.ndarray], targets: PackTargets, options: AccumulatorOptions,
+                       penalised: frozenset[str] = frozenset()) -> dict[str, np.ndarray]:
+    """Relaxed target equalities and the charge-power minimum; targets in ``penalised`` are left out."""
+    g: dict[str, np.ndarray] = {}
+    voltage, energy = outputs["voltage_V"], outputs["energy_Wh"]
+    if "voltage_target_V" not in penalised:
+        g["voltage_upper_V"] = _snap(voltage - (targets.voltage_target_V + options.voltage_slack_V))
+        g["voltage_lower_V"] = _snap((targets.voltage_target_V - options.voltage_slack_V) - voltage)
+    if targets.energy_target_Wh is not None and "energy_target_Wh" not in penalised:
+        g["energy_upper_Wh"] = _snap(energy - (targets.energy_target_Wh + options.energy_slack_Wh))
+        g["energy_lower_Wh"] = _snap((targets.energy_target_Wh - options.energy_slack_Wh) - energy)
+    if targets.min_charge_power_W is not None:
+        g["charge_power_W"] = _snap(targets.min_charge_power_W - outputs["charge_power_W"])
+    return g
+
+
+def constraint_scales(targets: PackTargets, options: AccumulatorOptions) -> dict[str, float]:
+    """A typical magnitude per constraint, to compare violations in different units."""
+    return {
+        "length_in": options.max_length_in, "width_in": options.max_width_in, "height_in": options.max_height_in,
+        "discharge_power_W": max(options.min_discharge_power_W, 1.0),
+        "bundles_width": float(options.max_bundles_width), "bundles_length": float(options.max_bundles_length),
+        "voltage_upper_V": max(targets.voltage_target_V, 1.0), "voltage_lower_V": max(targets.voltage_target_V, 1.0),
+        "energy_upper_Wh": max(targets.energy_target_Wh or 0.0, 1.0),
+        "energy_lower_Wh": max(targets.energy_target_Wh or 0.0, 1.0),
+        "charge_power_W": max(targets.min_charge_power_W or 0.0, 1.0),
+    }

@@ -1,0 +1,30 @@
+"""Names, units and descriptions the accumulator declares in its spec."""
+
+COUNT_DESCRIPTIONS = {
+    "n_parallel": "n_CP: cells in parallel in one bundle.",
+    "n_bundles_width": "n_CMW: parallel bundles across a module's width.",
+    "n_bundles_length": "n_CML: parallel bundles along a module's length.",
+    "n_modules_width": "n_MW: modules across the pack's width.",
+    "n_modules_length": "n_ML: modules along the pack's length.",
+}
+
+TARGETS = [
+    {"name": "voltage_target_V", "unit": "V", "lower": 100.0, "upper": 1000.0, "output": "voltage_V",
+     "sense": "equal", "description": "V_T: pack voltage to match within the voltage slack (600 V when not sent)."},
+    {"name": "energy_target_Wh", "unit": "Wh", "lower": 500.0, "upper": 20000.0, "output": "energy_Wh",
+     "sense": "equal", "description": "E_T: pack energy to match within the energy slack."},
+    {"name": "min_charge_power_W", "unit": "W", "lower": 0.0, "upper": 200000.0, "output": "charge_power_W",
+     "sense": "at_least", "description": "P_charge_min: charge (regeneration) power the pack must accept."},
+]
+
+OUTPUTS = [
+    {"name": "voltage_V", "unit": "V", "description": "V_A: pack voltage at full charge (4.2 V per cell)."},
+    {"name": "energy_Wh", "unit": "Wh", "description": "E_A: pack energy at the nominal 3.7 V per cell."},
+    {"name": "discharge_power_W", "unit": "W", "description": "P_discharge: peak discharge power at 4.2 V per cell."},
+    {"name": "charge_power_W", "unit": "W", "description": "P_charge: maximum charge power at 3.7 V per cell."},
+    {"name": "length_in", "unit": "in", "description": "L_A: pack length."},
+    {"name": "width_in", "unit": "in", "description": "W_A: pack width."},
+    {"name": "height_in", "unit": "in", "description": "H_A: pack height."},
+    {"name": "mass_kg", "unit": "kg", "description": "m_A: mass of the cells."},
+    {"name": "energy_density_Wh_per_in3", "unit": "Wh/in^3", "description": "E_d: volumetric energy density, the objective."},
+]
