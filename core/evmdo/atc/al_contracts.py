@@ -27,12 +27,18 @@ class ATCLink(Contract):
 
 
 class ALSettings(Contract):
-    """Tuning of the method of multipliers (alternating-direction variant by default)."""
+    """Tuning of the method of multipliers (alternating-direction variant by default).
+
+    The defaults keep the weights small so that the multipliers, not the penalty, remove
+    the inconsistency: on the geometric-programming benchmark, weights grown fast
+    (beta >= 2) make the alternating passes freeze at consistent points whose objective is
+    several percent off, which the dual-residual check refuses to call converged.
+    """
 
     initial_multiplier: float = Field(0.0, description="Initial Lagrange multiplier v for every link, in the link's unit.")
     initial_weight: float = Field(1.0, gt=0.0, description="Initial penalty weight w for every link, 1/(link unit).")
-    beta: float = Field(2.0, ge=1.0, description="Factor applied to w where the inconsistency did not shrink enough, 1.")
-    gamma: float = Field(0.5, gt=0.0, lt=1.0, description="Required shrink ratio |c_k| <= gamma |c_{k-1}| that keeps w unchanged, 1.")
+    beta: float = Field(1.3, ge=1.0, description="Factor applied to w where the inconsistency did not shrink enough, 1.")
+    gamma: float = Field(0.9, gt=0.0, lt=1.0, description="Required shrink ratio |c_k| <= gamma |c_{k-1}| that keeps w unchanged, 1.")
     max_weight: float = Field(1.0e4, gt=0.0, description="Ceiling on w: keeps the local problems well conditioned, 1/(link unit).")
     inner_iterations: int = Field(1, ge=1, description="Top/children passes between multiplier updates (1 = alternating direction), 1.")
     consistency_tolerance: float = Field(1.0e-4, gt=0.0, description="Stop when max |c| is at most this, in the links' units.")

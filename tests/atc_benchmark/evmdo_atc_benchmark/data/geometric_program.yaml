@@ -36,7 +36,8 @@ elements:
     outputs: [z6, z11]
     constraints: [g5, g6]
     targets: {z6_target: z6, z11_target: z11}
-    example_targets: {z6_target: 2.8120, z11_target: 1.3012}
+    # z6 = 2.8120 sits on the edge of reach (z6_min(z11 = 1.3012) = 2.81208); ask a little more
+    example_targets: {z6_target: 2.9, z11_target: 1.3}
     # g5, g6 and h4 imply z6^2 >= 2 sqrt(2) + 3 z11^2 > 2.8, so z6 = 1 is out of reach
     impossible_targets: {z6_target: 1.0}
 
