@@ -48,8 +48,10 @@ class AugmentedLagrangianATC:
             if link.child not in self.children:
                 raise InputError(f"link {link.key}: no child named '{link.child}' (children: {sorted(self.children)})")
             self._child_output[link.key] = _target_output(self.children[link.child], link.child_target)
-        if len({link.key for link in self.links}) != len(self.links):
-            raise InputError("the link map names a child target twice")
+        for field, names in (("child target", [link.key for link in self.links]),
+                             ("parent target", [link.parent_target for link in self.links])):
+            if len(set(names)) != len(names):
+                raise InputError(f"the link map names a {field} twice: {sorted(names)}")
 
     def inconsistency(self, top_response: Response, child_responses: Mapping[str, Response]) -> dict[str, float]:
         """``c = t - r`` per link key: the top's copy minus the child's response."""
@@ -57,8 +59,8 @@ class AugmentedLagrangianATC:
                 - float(child_responses[link.child].outputs[self._child_output[link.key]]) for link in self.links}
 
     def _top_targets(self, responses: Mapping[str, Response], v: dict, w: dict, start: Design) -> Targets:
-        values = {link.parent_target: float(responses[link.child].outputs[self._child_output[link.key]])
-                  for link in self.links}
+        r = self.responses(responses)
+        values = {link.parent_target: r[link.key] for link in self.links}
         return Targets(values=values, multipliers={link.parent_target: -v[link.key] for link in self.links},
                        weights={link.parent_target: w[link.key] for link in self.links},
                        start_design=dict(start), budget=self.settings.local_budget)
