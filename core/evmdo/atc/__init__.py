@@ -1,5 +1,11 @@
 """ATC coordinators: nested (the thesis's) and augmented-Lagrangian (Tosserams et al. 2006)."""
 
+from .al_contracts import ALIteration, ALResult, ALSettings, ATCLink
+from .al_penalty import (augmented_lagrangian_penalty, check_penalty_targets, target_inconsistency,
+                         uses_augmented_lagrangian)
+from .augmented_lagrangian import AugmentedLagrangianATC, update_multipliers
 from .nested import NestedATC, SubsystemLink, SystemEvaluation
 
-__all__ = ["NestedATC", "SubsystemLink", "SystemEvaluation"]
+__all__ = ["ALIteration", "ALResult", "ALSettings", "ATCLink", "AugmentedLagrangianATC", "NestedATC",
+           "SubsystemLink", "SystemEvaluation", "augmented_lagrangian_penalty", "check_penalty_targets",
+           "target_inconsistency", "update_multipliers", "uses_augmented_lagrangian"]
