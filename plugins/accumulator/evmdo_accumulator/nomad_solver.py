@@ -3,7 +3,10 @@
 All six variables are integers: the cell type either as one integer index into the cell
 database (``nomad_cell_encoding: integer``; its neighbourhood is the database order, which
 means nothing physically) or by enumeration, one run per cell type on the five counts
-(``enumerate``, the budget split evenly). Constraints go to NOMAD normalised by their scales
+(``enumerate``). Runs restart from ``nomad_restarts`` points: the start design, then random
+lattice points drawn with ``Targets.seed``; the budget is split evenly over the runs (a single
+run from the baseline stalls there: one step in any count moves the voltage out of its window,
+so the feasible designs are isolated points of the lattice). Constraints go to NOMAD normalised by their scales
 so that volts, watt-hours and inches weigh alike in the progressive barrier.
 """
 
@@ -21,7 +24,7 @@ from .problem import AccumulatorOptions, PackTargets, constraint_scales, design_
 DEFAULT_BUDGET = 1000
 #: On an integer lattice MADS re-proposes cached points once its mesh is at the lattice; NOMAD
 #: counts those in MAX_EVAL, not MAX_BB_EVAL. Capping them keeps a converged run from spinning.
-CACHE_HIT_FACTOR = 4
+CACHE_HIT_FACTOR = 2
 #: NOMAD 4's default poll (ORTHO N+1 QUAD) builds a quadratic model per iteration: with 11
 #: constraints it costs ~25x the whole run's blackbox time. 2N orthogonal directions do not.
 NOMAD_PARAMETERS = ("DIRECTION_TYPE ORTHO 2N",)
@@ -47,22 +50,31 @@ def _blackbox(space: DesignSpace, targets: Targets, options: AccumulatorOptions,
     return evaluate, index_of
 
 
-def _start(space: DesignSpace, start_index: int, cell: int | None) -> list[float]:
+def _starts(space: DesignSpace, start_index: int, cell: int | None, restarts: int, seed: int) -> list[list[float]]:
+    """The start design, then ``restarts - 1`` random lattice points (reproducible by seed)."""
     design = space.design(start_index)
-    counts = [float(design[name]) for name in COUNT_NAMES]
-    return counts if cell is not None else [float(space.cells.index(design["cell"])), *counts]
+    first = [float(design[name]) for name in COUNT_NAMES]
+    if cell is None:
+        first = [float(space.cells.index(design["cell"])), *first]
+    rng = np.random.default_rng(seed)
+    lower, upper = _bounds(space, cell)
+    return [first] + [[float(rng.integers(lo, hi + 1)) for lo, hi in zip(lower, upper)] for _ in range(restarts - 1)]
 
 
-def _run(space: DesignSpace, targets: Targets, options: AccumulatorOptions, budget: int, seed: int,
-         start_index: int, cell: int | None) -> tuple[int | None, bool, int, list[str]]:
-    evaluate, index_of = _blackbox(space, targets, options, cell)
-    n_constraints = len(evaluate(_start(space, start_index, cell))[1])
+def _bounds(space: DesignSpace, cell: int | None) -> tuple[list[float], list[float]]:
     lower = [float(BOUNDS[name][0]) for name in COUNT_NAMES]
     upper = [float(BOUNDS[name][1]) for name in COUNT_NAMES]
     if cell is None:
         lower, upper = [0.0, *lower], [float(len(space.cells.names) - 1), *upper]
-    result = nomad_minimize(evaluate, _start(space, start_index, cell), lower, upper, input_types=["I"] * len(lower),
-                            n_constraints=n_constraints, budget=budget, seed=seed,
+    return lower, upper
+
+
+def _run(space: DesignSpace, targets: Targets, options: AccumulatorOptions, budget: int, seed: int,
+         x0: list[float], cell: int | None) -> tuple[int | None, bool, int, list[str]]:
+    evaluate, index_of = _blackbox(space, targets, options, cell)
+    lower, upper = _bounds(space, cell)
+    result = nomad_minimize(evaluate, x0, lower, upper, input_types=["I"] * len(lower),
+                            n_constraints=len(evaluate(x0)[1]), budget=budget, seed=seed,
                             extra_parameters=[f"MAX_EVAL {CACHE_HIT_FACTOR * budget}", *NOMAD_PARAMETERS])
     point = result.x_best if result.x_best is not None else result.x_least_infeasible
     return (index_of(point) if point is not None else None), result.feasible, result.evaluations, result.failures
@@ -71,12 +83,11 @@ def _run(space: DesignSpace, targets: Targets, options: AccumulatorOptions, budg
 def solve_nomad(space: DesignSpace, targets: Targets, options: AccumulatorOptions, start_index: int) -> SolverResult:
     """Best design NOMAD finds within ``targets.budget`` evaluations (seeded by ``targets.seed``)."""
     budget = targets.budget or DEFAULT_BUDGET
-    if options.nomad_cell_encoding == "integer":
-        runs = [_run(space, targets, options, budget, targets.seed, start_index, None)]
-    else:
-        share = max(budget // len(space.cells.names), 1)
-        runs = [_run(space, targets, options, share, targets.seed + cell, start_index, cell)
-                for cell in range(len(space.cells.names))]
+    cells = [None] if options.nomad_cell_encoding == "integer" else list(range(len(space.cells.names)))
+    jobs = [(cell, x0) for cell in cells for x0 in _starts(space, start_index, cell, options.nomad_restarts,
+                                                          targets.seed + 1000 * (cell or 0))]
+    share = max(budget // len(jobs), 1)
+    runs = [_run(space, targets, options, share, targets.seed + k, x0, cell) for k, (cell, x0) in enumerate(jobs)]
     evaluations = sum(run[2] for run in runs)
     failures = tuple(f for run in runs for f in run[3])
     candidates = [(not feasible, index) for index, feasible, _, _ in runs if index is not None] or [(True, start_index)]

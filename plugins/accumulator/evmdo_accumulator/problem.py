@@ -47,6 +47,7 @@ class AccumulatorOptions(BaseModel):
     max_bundles_length: int = Field(LIMITS["max_bundles_length"], ge=1, description="Limit on n_CML n_ML.")
     nomad_cell_encoding: str = Field("integer", pattern="^(integer|enumerate)$",
                                      description="NOMAD only: the cell type as one integer variable, or one run per cell type.")
+    nomad_restarts: int = Field(10, ge=1, le=1000, description="NOMAD only: runs from the start design and random points, sharing the budget.")
 
     @classmethod
     def relaxed(cls, **overrides: Any) -> "AccumulatorOptions":
