@@ -1,4 +1,5 @@
-"""Calibration to the thesis baseline on the track-independent events (FACTS.md), and the simulator's interface."""
+"""Calibration to the thesis baseline (FACTS.md): track-independent events, the stand-in courses, the
+endurance energy with regeneration capped at the accumulator's charge power; and the simulator's interface."""
 
 from __future__ import annotations
 
@@ -32,6 +33,33 @@ def test_acceleration_time_and_top_speed(baseline):
 def test_skidpad_speed(baseline):
     assert baseline.skidpad.speed_kmh == pytest.approx(41.80, rel=0.01)
     assert baseline.skidpad.time_s == pytest.approx(4.938, rel=0.01)
+
+
+@pytest.fixture(scope="module")
+def competition():
+    return LapSim().simulate(baseline_assembly())
+
+
+def test_lap_times_on_the_stand_in_courses(competition):
+    assert competition.events.autocross.time_s == pytest.approx(55.55, rel=0.03)
+    assert competition.events.endurance.average_lap_s == pytest.approx(81.10, rel=0.03)
+
+
+def test_endurance_finishes_on_the_pack_with_regeneration_capped_at_charge_power(competition):
+    endurance = competition.events.endurance
+    battery = baseline_assembly().components["accumulator"].battery
+    assert endurance.laps_completed == 16
+    net_Wh = endurance.energy_used_Wh - endurance.energy_regenerated_Wh
+    assert net_Wh == pytest.approx(6392.3, rel=0.05)  # table 5.9
+    assert 0.0 < endurance.energy_remaining_Wh == pytest.approx(battery.energy_Wh - net_Wh)
+    # the default cap binds: regeneration never above 31 968 W, and below the thesis's 3 764 Wh
+    assert endurance.energy_regenerated_Wh <= battery.charge_power_W * endurance.time_s / 3600.0
+    assert endurance.energy_regenerated_Wh < 3764.18
+
+
+def test_total_score(competition):
+    assert competition.events.efficiency.score > 0  # only a finished endurance scores efficiency
+    assert competition.total_score == pytest.approx(595.87, rel=0.01)
 
 
 def test_missing_aero_uses_the_thesis_constants(baseline):
