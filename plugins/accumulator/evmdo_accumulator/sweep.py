@@ -96,10 +96,13 @@ def sweep(voltage_target_V: float = 600.0, energy_targets_Wh: list[float] | None
             if feasible.any():  # argmax keeps the first of equals, as the exhaustive solver does
                 optimum_grid[i, j] = candidates[int(np.argmax(np.where(feasible, density, -np.inf)))]
     reached = energy_ok.any(axis=0) & charge_ok.any(axis=0) if len(candidates) else np.zeros(0, bool)
-    by_density = lambda indices: sorted(indices, key=lambda k: (-space.outputs["energy_density_Wh_per_in3"][k], k))
-    optima = by_density({int(k) for k in optimum_grid.ravel() if k >= 0})
+    optima = _by_density(space, {int(k) for k in optimum_grid.ravel() if k >= 0})
     return SweepResult(space, voltage_target_V, options, energies, powers, optimum_grid, optima,
-                       by_density(int(k) for k in candidates[reached]))
+                       _by_density(space, (int(k) for k in candidates[reached])))
+
+
+def _by_density(space: DesignSpace, indices) -> list[int]:
+    return sorted(indices, key=lambda k: (-space.outputs["energy_density_Wh_per_in3"][k], k))
 
 
 def _meets(outputs: dict[str, np.ndarray], targets: PackTargets, options: AccumulatorOptions) -> np.ndarray:
