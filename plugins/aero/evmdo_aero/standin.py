@@ -64,7 +64,7 @@ def element_pressure_drag_increment(alpha_deg, installed_deg: float, peak_deg: f
     return drag_area_m2 * (angle**2 - installed_deg**2) / peak_deg**2
 
 
-def ground_clearance_mm(height_mm, softness_mm: float = 2.0):
+def ground_clearance_mm(height_mm, softness_mm: float = 4.0):
     """Smooth max(h, 0): a wing that the pitch line puts below the ground sits on it instead."""
     h = np.asarray(height_mm, dtype=float)
     return softness_mm * np.logaddexp(0.0, h / softness_mm)

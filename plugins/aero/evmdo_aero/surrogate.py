@@ -3,14 +3,18 @@
 smt warns that multi-output Kriging fails, so each output gets its own ``KRG``. What is
 persisted (``data/surrogate.json``) is small: each model's hyperparameters (theta, trend,
 kernel, nugget), a reference to the training CSV with its SHA-256, the hold-out errors and
-the versions that produced it. Loading reads the CSV and rebuilds every ``KRG`` with those
-hyperparameters fixed (smt's ``NoOp`` hyperparameter optimizer): a Cholesky factorisation
-per output, no likelihood optimisation.
+the versions that produced it. Loading reads the CSV and conditions each model on it with
+those hyperparameters fixed: a Cholesky factorisation per output, no likelihood optimisation.
 
-Predictions then use :class:`KrigingPredictor`, the same Kriging predictor as smt's
-(``y = mean + std * (f(x) beta + r(x) gamma)``) on the arrays taken from the rebuilt smt
-model, vectorised over many points and over tensor grids; the tests hold it equal to smt's
-``predict_values``.
+Two ways to rebuild give the same model. ``with_smt=True`` rebuilds the smt ``KRG``
+objects (smt's ``NoOp`` hyperparameter optimizer) and takes their arrays; the default
+repeats smt's ordinary-Kriging algebra (standardisation, Cholesky, QR least squares for the
+trend) in numpy, because importing smt alone costs about 3 s of CPU (it pulls in
+scikit-learn), more than the 2 s load budget. The tests hold the two equal.
+
+Predictions use :class:`KrigingPredictor`, smt's predictor
+(``y = mean + std * (f(x) beta + r(x) gamma)``) vectorised over many points and over tensor
+grids; the tests hold it equal to smt's ``predict_values``.
 """
 
 from __future__ import annotations
@@ -55,6 +59,31 @@ def build_krg(inputs: np.ndarray, values: np.ndarray, *, theta: list[float] | No
     return model
 
 
+def _trend_matrix(normalised: np.ndarray, poly: str) -> np.ndarray:
+    ones = np.ones((len(normalised), 1))
+    return ones if poly == "constant" else np.hstack([ones, normalised])
+
+
+def condition_kriging(inputs: np.ndarray, values: np.ndarray, theta, poly: str, nugget: float) -> "KrigingPredictor":
+    """smt's ordinary/universal Kriging conditioned on (inputs, values) at fixed ``theta``, in numpy."""
+    from scipy import linalg
+
+    x_offset, x_scale = inputs.mean(axis=0), inputs.std(axis=0, ddof=1)
+    x_scale[np.abs(x_scale) < 100.0 * np.finfo(float).eps] = 1.0
+    y_mean, y_std = float(values.mean()), float(values.std(ddof=1)) or 1.0
+    normalised, y_normalised = (inputs - x_offset) / x_scale, (values - y_mean) / y_std
+    theta = np.asarray(theta, float)
+    correlation = np.exp(-((normalised[:, None, :] - normalised[None, :, :]) ** 2) @ theta)
+    np.fill_diagonal(correlation, 1.0 + nugget)
+    cholesky = linalg.cholesky(correlation, lower=True)
+    trend = linalg.solve_triangular(cholesky, _trend_matrix(normalised, poly), lower=True)
+    y_whitened = linalg.solve_triangular(cholesky, y_normalised, lower=True)
+    q, r = linalg.qr(trend, mode="economic")
+    beta = linalg.solve_triangular(r, q.T @ y_whitened)
+    gamma = linalg.solve_triangular(cholesky.T, y_whitened - trend @ beta)
+    return KrigingPredictor(x_offset, x_scale, normalised, y_mean, y_std, theta, beta, gamma)
+
+
 @dataclass(frozen=True)
 class KrigingPredictor:
     """The arrays of one trained smt KRG (squared-exponential kernel, constant or linear trend)."""
@@ -76,7 +105,7 @@ class KrigingPredictor:
                    float(np.ravel(model.y_mean)[0]), float(np.ravel(model.y_std)[0]), np.asarray(model.optimal_theta, float),
                    np.ravel(model.optimal_par["beta"]), np.ravel(model.optimal_par["gamma"]))
 
-    def _trend(self, normalised: list[np.ndarray]) -> np.ndarray:
+    def _trend(self, normalised: list[np.ndarray]):
         trend = self.beta[0]
         for k, x in enumerate(normalised if len(self.beta) > 1 else []):
             trend = trend + self.beta[1 + k] * x
@@ -124,10 +153,13 @@ class AeroSurrogate:
         self.smt_models = smt_models or {}
 
     @classmethod
-    def load(cls, path: str | Path | None = None) -> "AeroSurrogate":
-        """Rebuild from ``path`` (default: ``$EVMDO_AERO_SURROGATE`` or the packaged model), cached per file."""
+    def load(cls, path: str | Path | None = None, *, with_smt: bool = False) -> "AeroSurrogate":
+        """Rebuild from ``path`` (default: ``$EVMDO_AERO_SURROGATE`` or the packaged model), cached per file.
+
+        ``with_smt`` also rebuilds the smt ``KRG`` objects (:attr:`smt_models`) and predicts with their arrays.
+        """
         path = Path(path or os.environ.get(ENVIRONMENT_VARIABLE) or PACKAGED_JSON).resolve()
-        return _load_cached(path, path.stat().st_mtime_ns if path.exists() else 0)
+        return _load_cached(path, path.stat().st_mtime_ns if path.exists() else 0, with_smt)
 
     @property
     def source(self) -> str:
@@ -146,7 +178,7 @@ class AeroSurrogate:
 
 
 @lru_cache(maxsize=4)
-def _load_cached(path: Path, _mtime_ns: int) -> AeroSurrogate:
+def _load_cached(path: Path, _mtime_ns: int, with_smt: bool) -> AeroSurrogate:
     try:
         document = json.loads(path.read_text())
     except (OSError, json.JSONDecodeError) as error:
@@ -163,8 +195,13 @@ def _load_cached(path: Path, _mtime_ns: int) -> AeroSurrogate:
     smt_models, predictors = {}, {}
     for j, name in enumerate(OUTPUTS):
         spec = document["models"][name]
-        model = build_krg(inputs, outputs[:, j], theta=spec["theta"], poly=spec["poly"], corr=spec["corr"], nugget=spec["nugget"])
-        smt_models[name], predictors[name] = model, KrigingPredictor.from_smt(model)
+        if spec["corr"] != "squar_exp" or spec["poly"] not in ("constant", "linear"):
+            raise InputError(f"unsupported kernel {spec['corr']!r} / trend {spec['poly']!r}", source=str(path), key=f"models.{name}")
+        if with_smt:
+            model = build_krg(inputs, outputs[:, j], theta=spec["theta"], poly=spec["poly"], corr=spec["corr"], nugget=spec["nugget"])
+            smt_models[name], predictors[name] = model, KrigingPredictor.from_smt(model)
+        else:
+            predictors[name] = condition_kriging(inputs, outputs[:, j], spec["theta"], spec["poly"], spec["nugget"])
     return AeroSurrogate(predictors, document, csv_path, smt_models)
 
 

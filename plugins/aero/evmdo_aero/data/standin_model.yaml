@@ -24,7 +24,7 @@ front_wing:
   x_m: -0.55                    # centre of pressure ahead of the front axle
   span_m: 1.40
   profile_drag_area_m2: 0.10
-  clearance_above_ride_height_mm: 10.0  # lowest element above the front ride-height point
+  clearance_above_ride_height_mm: 25.0  # lowest element above the front ride-height point
   ground_effect_peak_height_mm: 25.0    # wing height of maximum ground-effect gain
   ground_effect_weight: 0.40            # share of the wing's lift that is ground effect at the peak
 rear_wing:

@@ -1,0 +1,68 @@
+"""Aero plugin benchmarks: surrogate load, 1 000 predictions, one design's aero map.
+
+Targets (issue): load <= 2 s, 1 000 predictions <= 0.2 s, map build <= 20 ms. Run with
+``python benchmarks/bench_aero.py`` (medians of repeated runs; the load is timed both in a
+fresh interpreter, smt import included, and as a rebuild inside a warm one).
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+FRESH_LOAD = ("import time; t = time.perf_counter(); from evmdo_aero.surrogate import AeroSurrogate; "
+              "AeroSurrogate.load(); print(time.perf_counter() - t)")
+
+
+def median_time(function, repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - started)
+    return statistics.median(times)
+
+
+def main(repeats: int = 7) -> dict:
+    from evmdo_aero.aeromap import build_aero_map
+    from evmdo_aero.doe import STANDIN_RANGES, latin_hypercube
+    from evmdo_aero.surrogate import PACKAGED_JSON, AeroSurrogate, _load_cached
+
+    fresh = statistics.median(float(subprocess.run([sys.executable, "-c", FRESH_LOAD], capture_output=True, text=True,
+                                                   check=True).stdout) for _ in range(3))
+    AeroSurrogate.load()  # warm: smt imported
+
+    def rebuild():
+        _load_cached.cache_clear()
+        AeroSurrogate.load()
+
+    warm = median_time(rebuild, 3)
+    surrogate = AeroSurrogate.load()
+    points = latin_hypercube(1000, STANDIN_RANGES, seed=0)
+    predict = median_time(lambda: surrogate.predict(points), repeats)
+    design = {"alpha_f3_deg": -1.0, "alpha_r2_deg": 2.0, "alpha_r3_deg": -3.0}
+    aero_map = build_aero_map(surrogate, design)
+    build = median_time(lambda: build_aero_map(surrogate, design), repeats * 3)
+    shape = (len(aero_map.speed_mps), len(aero_map.ride_height_front_mm), len(aero_map.ride_height_rear_mm))
+    holdout = json.loads(PACKAGED_JSON.read_text())["holdout"]["errors"]
+    result = {"load_fresh_interpreter_s": fresh, "load_rebuild_warm_s": warm, "predict_1000_s": predict,
+              "map_build_s": build, "map_shape": shape,
+              "holdout_rmse_percent_of_range": {k: 100 * v["rmse_fraction_of_range"] for k, v in holdout.items()},
+              "holdout_max_percent_of_range": {k: 100 * v["max_fraction_of_range"] for k, v in holdout.items()}}
+    return result
+
+
+if __name__ == "__main__":
+    outcome = main()
+    print(f"load (fresh interpreter, smt import included): {outcome['load_fresh_interpreter_s']:.3f} s   target <= 2 s")
+    print(f"load (rebuild in a warm interpreter):           {outcome['load_rebuild_warm_s']:.3f} s")
+    print(f"1 000 predictions (3 outputs):                  {1000 * outcome['predict_1000_s']:.1f} ms  target <= 200 ms")
+    print(f"aero map {outcome['map_shape']} for one design:    {1000 * outcome['map_build_s']:.2f} ms  target <= 20 ms")
+    for name in outcome["holdout_rmse_percent_of_range"]:
+        print(f"hold-out {name:24s} rms {outcome['holdout_rmse_percent_of_range'][name]:.3f} %  "
+              f"max {outcome['holdout_max_percent_of_range'][name]:.3f} % of range  target <= 1 %")
