@@ -41,12 +41,17 @@ class SubsystemLinkConfig(Contract):
     """How the system drives one subsystem role."""
 
     plugin: str | None = Field(None, description="Subsystem plugin; by default named like the role (or the role without its _suffix).")
-    targets: dict[str, str | float] = Field(default_factory=dict, description="Target name -> system variable name or constant value.")
+    targets: dict[str, str | float | None] = Field(default_factory=dict, description="Target name -> system variable name or constant value; null drops a target a base file sends.")
     design_from: dict[str, str] = Field(default_factory=dict, description="Design variable -> system variable that sets it directly.")
     fixed_design: dict[str, DesignValue] | None = Field(None, description="Freeze the subsystem to this design instead of optimising it.")
     options: dict[str, Any] = Field(default_factory=dict, description="Subsystem options (slacks, limits, relaxations), validated by the plugin.")
     solver: str | None = Field(None, description="Local optimizer; the plugin's default when omitted.")
     budget: int | None = Field(None, ge=1, description="Local optimizer budget, for iterative solvers.")
+
+    @model_validator(mode="after")
+    def _drop_null_targets(self) -> "SubsystemLinkConfig":
+        self.__dict__["targets"] = {k: v for k, v in self.targets.items() if v is not None}
+        return self
 
 
 class SweepConfig(Contract):
