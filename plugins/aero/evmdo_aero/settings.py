@@ -7,18 +7,29 @@ from importlib import resources
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 
 class GridAxis(BaseModel):
-    """An evenly spaced axis of the aero map."""
+    """An axis of the aero map: explicit increasing ``values``, or ``points`` evenly from ``start`` to ``stop``."""
 
     model_config = ConfigDict(extra="forbid")
-    start: float
-    stop: float
-    points: int = Field(..., ge=2)
+    values_: list[float] | None = Field(None, alias="values", min_length=2)
+    start: float | None = None
+    stop: float | None = None
+    points: int | None = Field(None, ge=2)
+
+    @model_validator(mode="after")
+    def _one_form(self) -> "GridAxis":
+        if (self.values_ is None) == (self.points is None):
+            raise ValueError("give either values or start/stop/points")
+        if self.values_ is not None and any(b <= a for a, b in zip(self.values_, self.values_[1:])):
+            raise ValueError(f"values must increase: {self.values_}")
+        return self
 
     def values(self) -> np.ndarray:
+        if self.values_ is not None:
+            return np.array(self.values_, dtype=float)
         return np.linspace(self.start, self.stop, self.points)
 
 

@@ -134,11 +134,14 @@ class KrigingPredictor:
             normalised = (np.asarray(axis, float) - self.x_offset[j]) / self.x_scale[j]
             axes_normalised.append(normalised)
             factors.append(np.exp(-self.theta[j] * (normalised[:, None] - self.x_train_normalised[None, :, j]) ** 2))
-        letters = "abcdefgh"[: len(axes)]
-        spec = ",".join(["i"] + [f"{a}i" for a in letters]) + "->" + letters
-        correlated = np.einsum(spec, weight, *factors, optimize=True)
+        # broadcast all axes but the last, then one matrix product over the training points
+        partial = weight
+        for factor in factors[:-1]:
+            partial = partial[..., None, :] * factor
+        shape = tuple(len(axis) for axis in axes)
+        correlated = (partial.reshape(-1, len(weight)) @ factors[-1].T).reshape(shape)
         grids = np.meshgrid(*axes_normalised, indexing="ij")
-        trend = self._trend([np.full(grids[0].shape, v) for v in fixed_normalised] + grids)
+        trend = self._trend([np.full(grids[0].shape, v) for v in fixed_normalised] + list(grids))
         return self.y_mean + self.y_std * (trend + correlated)
 
 

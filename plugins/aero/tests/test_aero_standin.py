@@ -76,9 +76,11 @@ def test_ground_effect_peaks_then_loses_close_to_the_ground():
 
 def test_lowering_the_car_adds_downforce_until_the_floor_chokes(model):
     static = at(model)["downforce_area_m2"]
-    lowered = at(model, front=20, rear=25)["downforce_area_m2"]
-    grounded = at(model, front=0, rear=2)["downforce_area_m2"]
-    assert lowered > static > grounded
+    heights = np.linspace(0.0, 60.0, 121)
+    lift = model.coefficients(0, 0, 0, 30.514, heights, heights + 5.0)["downforce_area_m2"]
+    best = heights[np.argmax(lift)]
+    assert 3.0 < best < 25.0, best
+    assert lift.max() > static and lift[0] < lift.max() - 0.1 and lift[-1] < static
 
 
 def test_nose_down_pitch_moves_the_balance_forward(model):

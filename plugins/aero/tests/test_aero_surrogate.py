@@ -52,7 +52,7 @@ def test_grid_prediction_equals_pointwise(surrogate):
     pointwise = surrogate.predict(points)
     for name in OUTPUTS:
         assert grids[name].shape == (3, 2, 3)
-        assert grids[name].ravel() == pytest.approx(pointwise[name], rel=1e-10)
+        assert grids[name].ravel() == pytest.approx(pointwise[name], rel=1e-8, abs=1e-9)
 
 
 def test_interpolates_its_training_data(surrogate):

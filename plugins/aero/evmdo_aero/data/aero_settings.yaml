@@ -12,7 +12,10 @@ static_ride_height_rear_mm: 40.0
 reference_speed_mps: 30.514
 air_density_kgpm3: 1.225
 # Aero map grid handed to the lap simulator (one batched surrogate call per design).
+# Speeds are denser at the bottom, where the low-Reynolds lift loss bends the coefficients
+# most; 3 mm ride-height steps keep trilinear interpolation within ~0.5 % of each output's
+# range of the surrogate (tests/test_aero_subsystem.py). 14 x 21 x 21 nodes.
 map_grid:
-  speed_mps: {start: 0.0, stop: 40.0, points: 9}
-  ride_height_front_mm: {start: 0.0, stop: 60.0, points: 13}
-  ride_height_rear_mm: {start: 0.0, stop: 60.0, points: 13}
+  speed_mps: {values: [0.0, 1.0, 2.0, 3.5, 5.0, 7.0, 9.5, 12.5, 16.0, 20.0, 25.0, 30.0, 35.0, 40.0]}
+  ride_height_front_mm: {start: 0.0, stop: 60.0, points: 21}
+  ride_height_rear_mm: {start: 0.0, stop: 60.0, points: 21}
