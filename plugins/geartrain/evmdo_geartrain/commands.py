@@ -8,8 +8,6 @@ from pathlib import Path
 from evmdo.commands import PluginCommand
 from evmdo.errors import InputError
 
-from .data import data_path
-from .spectrum import DEFAULT_SPECTRUM
 
 GROUP = "geartrain"
 
@@ -71,7 +69,7 @@ def _standin(args: argparse.Namespace) -> dict:
     from .standin_spectrum import standin_spectrum
 
     spectrum, lap_time_s = standin_spectrum(args.repeat)
-    output = Path(args.output) if args.output else data_path(DEFAULT_SPECTRUM)
+    output = Path(args.output)
     output.write_text(spectrum.model_dump_json(indent=1) + "\n")
     return {"output": str(output), "lap_time_s": lap_time_s, "repeat": spectrum.repeat, "source": spectrum.source}
 
@@ -88,7 +86,8 @@ def geartrain_commands() -> list[PluginCommand]:
         parser.add_argument("--budget", type=int, default=None, help="NOMAD evaluation budget")
 
     def standin_arguments(parser: argparse.ArgumentParser) -> None:
-        parser.add_argument("--output", help=f"where to write (default: the packaged data/{DEFAULT_SPECTRUM})")
+        parser.add_argument("--output", default="standin_autocross_x440_spectrum.json",
+                            help="where to write (the packaged default is the lapsim's spectrum; use it via spectrum_path)")
         parser.add_argument("--repeat", type=int, default=None, help="autocross repetitions (default 440)")
 
     return [
@@ -97,6 +96,6 @@ def geartrain_commands() -> list[PluginCommand]:
         PluginCommand(group=GROUP, name="thesis", help="Reproduce tables 5.2/5.7/5.13, check their durability, compare optima",
                       add_arguments=thesis_arguments, run=_thesis, render=_render_thesis),
         PluginCommand(group=GROUP, name="standin-spectrum",
-                      help="Regenerate the PROVISIONAL stand-in autocross x 440 load spectrum (point-mass lap)",
+                      help="Write the stand-in autocross x 440 load spectrum (point-mass lap, for use without the lapsim)",
                       add_arguments=standin_arguments, run=_standin, render=lambda r: f"wrote {r['output']} ({r['lap_time_s']:.2f} s per lap)"),
     ]

@@ -12,12 +12,19 @@ def generated():
     return standin_spectrum()
 
 
-def test_packaged_spectrum_is_the_labelled_stand_in(generated):
+def test_packaged_spectrum_is_the_lapsim_baseline_autocross_x440():
+    # regenerated with `evmdo lapsim load-spectrum examples/baseline.yaml --event autocross --repeat 440`
     packaged = read_spectrum()
-    spectrum, _ = generated
-    assert "STAND-IN" in packaged.source
+    assert "evmdo-lapsim" in packaged.source
     assert packaged.repeat == 440 and packaged.event == "autocross"
-    assert np.allclose(packaged.time_s, spectrum.time_s, rtol=1e-9, atol=1e-9)
+    total_s = np.asarray(packaged.time_s).sum()
+    assert 440 * 54.0 < total_s < 440 * 57.5  # 440 laps of the ~55.6 s stand-in autocross
+    assert packaged.speed_edges_rpm[-1] <= 20000.0 + 1e-9
+
+
+def test_standin_generator_is_labelled(generated):
+    spectrum, _ = generated
+    assert "STAND-IN" in spectrum.source
 
 
 def test_spectrum_respects_the_motor_and_holds_440_laps(generated):
