@@ -8,6 +8,7 @@ fresh interpreter, smt import included, and as a rebuild inside a warm one).
 from __future__ import annotations
 
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -16,7 +17,7 @@ import time
 import numpy as np
 
 FRESH_LOAD = ("import time; t = time.perf_counter(); from evmdo_aero.surrogate import AeroSurrogate; "
-              "AeroSurrogate.load(); print(time.perf_counter() - t)")
+              "AeroSurrogate.load(with_smt={with_smt}); print(time.perf_counter() - t)")
 
 
 def median_time(function, repeats: int) -> float:
@@ -33,8 +34,12 @@ def main(repeats: int = 7) -> dict:
     from evmdo_aero.doe import STANDIN_RANGES, latin_hypercube
     from evmdo_aero.surrogate import PACKAGED_JSON, AeroSurrogate, _load_cached
 
-    fresh = statistics.median(float(subprocess.run([sys.executable, "-c", FRESH_LOAD], capture_output=True, text=True,
-                                                   check=True).stdout) for _ in range(3))
+    def fresh_load(with_smt: bool) -> float:
+        code = FRESH_LOAD.format(with_smt=with_smt)
+        return statistics.median(float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                                                      check=True).stdout) for _ in range(3))
+
+    fresh, fresh_smt = fresh_load(False), fresh_load(True)
     AeroSurrogate.load()  # warm: smt imported
 
     def rebuild():
@@ -50,19 +55,22 @@ def main(repeats: int = 7) -> dict:
     build = median_time(lambda: build_aero_map(surrogate, design), repeats * 3)
     shape = (len(aero_map.speed_mps), len(aero_map.ride_height_front_mm), len(aero_map.ride_height_rear_mm))
     holdout = json.loads(PACKAGED_JSON.read_text())["holdout"]["errors"]
-    result = {"load_fresh_interpreter_s": fresh, "load_rebuild_warm_s": warm, "predict_1000_s": predict,
+    result = {"load_fresh_interpreter_s": fresh, "load_fresh_with_smt_s": fresh_smt, "load_rebuild_warm_s": warm, "predict_1000_s": predict,
               "map_build_s": build, "map_shape": shape,
               "holdout_rmse_percent_of_range": {k: 100 * v["rmse_fraction_of_range"] for k, v in holdout.items()},
               "holdout_max_percent_of_range": {k: 100 * v["max_fraction_of_range"] for k, v in holdout.items()}}
+    result["load_average"] = os.getloadavg()
     return result
 
 
 if __name__ == "__main__":
     outcome = main()
-    print(f"load (fresh interpreter, smt import included): {outcome['load_fresh_interpreter_s']:.3f} s   target <= 2 s")
-    print(f"load (rebuild in a warm interpreter):           {outcome['load_rebuild_warm_s']:.3f} s")
+    print(f"load (fresh interpreter, numpy rebuild):        {outcome['load_fresh_interpreter_s']:.3f} s   target <= 2 s")
+    print(f"load (fresh interpreter, smt KRG rebuild):      {outcome['load_fresh_with_smt_s']:.3f} s")
+    print(f"load (numpy rebuild in a warm interpreter):     {outcome['load_rebuild_warm_s']:.3f} s")
     print(f"1 000 predictions (3 outputs):                  {1000 * outcome['predict_1000_s']:.1f} ms  target <= 200 ms")
     print(f"aero map {outcome['map_shape']} for one design:    {1000 * outcome['map_build_s']:.2f} ms  target <= 20 ms")
+    print(f"machine load average during the run: {outcome['load_average']}")
     for name in outcome["holdout_rmse_percent_of_range"]:
         print(f"hold-out {name:24s} rms {outcome['holdout_rmse_percent_of_range'][name]:.3f} %  "
               f"max {outcome['holdout_max_percent_of_range'][name]:.3f} % of range  target <= 1 %")

@@ -73,7 +73,10 @@ def condition_kriging(inputs: np.ndarray, values: np.ndarray, theta, poly: str, 
     y_mean, y_std = float(values.mean()), float(values.std(ddof=1)) or 1.0
     normalised, y_normalised = (inputs - x_offset) / x_scale, (values - y_mean) / y_std
     theta = np.asarray(theta, float)
-    correlation = np.exp(-((normalised[:, None, :] - normalised[None, :, :]) ** 2) @ theta)
+    distance = np.zeros((len(normalised), len(normalised)))
+    for k, column in enumerate(normalised.T):  # one input at a time: no nt x nt x d temporary
+        distance += theta[k] * (column[:, None] - column[None, :]) ** 2
+    correlation = np.exp(-distance)
     np.fill_diagonal(correlation, 1.0 + nugget)
     cholesky = linalg.cholesky(correlation, lower=True)
     trend = linalg.solve_triangular(cholesky, _trend_matrix(normalised, poly), lower=True)
@@ -114,8 +117,11 @@ class KrigingPredictor:
     def predict(self, points: np.ndarray) -> np.ndarray:
         """Predictions at ``points`` (n x d)."""
         normalised = (np.atleast_2d(points) - self.x_offset) / self.x_scale
-        squared = (normalised[:, None, :] - self.x_train_normalised[None, :, :]) ** 2
-        correlation = np.exp(-squared @ self.theta)
+        # sum_k theta_k (a_k - b_k)^2 expanded into matrix products: no n x nt x d temporary
+        weighted = (normalised**2) @ self.theta
+        distance = weighted[:, None] + ((self.x_train_normalised**2) @ self.theta)[None, :] \
+            - 2.0 * (normalised * self.theta) @ self.x_train_normalised.T
+        correlation = np.exp(-np.maximum(distance, 0.0))
         trend = self._trend(list(normalised.T))
         return self.y_mean + self.y_std * (trend + correlation @ self.gamma)
 
