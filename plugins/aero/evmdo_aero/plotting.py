@@ -30,7 +30,7 @@ def plot_angle_sweeps(output: str | Path, surrogate_path: str | Path | None = No
     inputs, outputs = read_doe(surrogate.training_csv)
     state = load_settings().reference_state()
     sweep = np.linspace(-4.0, 4.0, 81)
-    figure, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=True)
+    figure, axes = plt.subplots(2, 3, figsize=(13, 7), sharex=True, layout="constrained")
     for column, element in enumerate(ELEMENTS):
         points = np.zeros((len(sweep), len(INPUTS)))
         points[:, column] = sweep

@@ -89,8 +89,8 @@ def test_calibration_points_survive_the_surrogate(surrogate):
         speed = point["speed_kmh"] * KMH_TO_MPS
         x = [point["alpha_f3_deg"], point["alpha_r2_deg"], point["alpha_r3_deg"], speed, 35.0, 40.0]
         predicted = surrogate.predict(np.array([x]))
-        assert predicted["downforce_area_m2"][0] * 0.5 * rho * speed**2 == pytest.approx(point["downforce_N"], rel=0.01)
-        assert predicted["drag_area_m2"][0] * 0.5 * rho * speed**2 == pytest.approx(point["drag_N"], rel=0.01)
+        assert predicted["downforce_area_m2"][0] * 0.5 * rho * speed**2 == pytest.approx(point["downforce_N"], rel=0.005)
+        assert predicted["drag_area_m2"][0] * 0.5 * rho * speed**2 == pytest.approx(point["drag_N"], rel=0.005)
 
 
 def test_changed_training_data_is_refused(tmp_path):
