@@ -114,11 +114,15 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
         return results
 
     lower, upper, types = coordinator.bounds()
+    block_size = config.block_size or (1 if executor.workers == 1 else 2 * executor.workers)
+    recorder.set_meta("block_size", block_size)
     try:
         with bar:
             nomad = nomad_minimize(None, coordinator.encode(start_point(config)), lower, upper, input_types=types,
                                    n_constraints=len(names), budget=config.budget, seed=config.seed, batch=batch,
-                                   block_size=config.block_size or max(1, executor.workers))
+                                   block_size=block_size,
+                                   # search and poll points in one block keep every worker busy
+                                   extra_parameters=["MEGA_SEARCH_POLL yes"] if block_size > 1 else [])
     finally:
         executor.close()
     best = _final_best(config, coordinator, recorder, manager)
