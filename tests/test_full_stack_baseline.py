@@ -1,0 +1,46 @@
+"""The thesis baseline through the whole stack (every plugin, the core's assembly, the CLI).
+
+`evmdo lapsim examples/baseline.yaml --json` must reproduce the thesis baseline within the
+lapsim issue's calibration targets (FACTS.md, tables 5.5, 5.8, 5.9).
+"""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+BASELINE = Path(__file__).resolve().parents[1] / "examples" / "baseline.yaml"
+
+
+@pytest.fixture(scope="module")
+def result():
+    completed = subprocess.run([sys.executable, "-m", "evmdo.cli.main", "lapsim", str(BASELINE), "--json"],
+                               capture_output=True, text=True, timeout=300)
+    assert completed.returncode == 0, completed.stderr
+    return json.loads(completed.stdout)
+
+
+def test_track_independent_events_within_one_percent(result):
+    events = result["events"]
+    assert events["acceleration"]["time_s"] == pytest.approx(3.574, rel=0.01)
+    assert events["acceleration"]["top_speed_kmh"] == pytest.approx(109.85, rel=0.01)
+    assert events["skidpad"]["speed_kmh"] == pytest.approx(41.80, rel=0.01)
+
+
+def test_lap_times_on_the_stand_in_tracks_within_three_percent(result):
+    assert result["events"]["autocross"]["time_s"] == pytest.approx(55.55, rel=0.03)
+    assert result["events"]["endurance"]["average_lap_s"] == pytest.approx(81.10, rel=0.03)
+
+
+def test_endurance_finishes_with_the_thesis_net_energy(result):
+    endurance = result["events"]["endurance"]
+    assert endurance["laps_completed"] == 16 and endurance["energy_remaining_Wh"] > 0
+    net = endurance["energy_used_Wh"] - endurance["energy_regenerated_Wh"]
+    assert net == pytest.approx(6392.3, rel=0.05)
+
+
+def test_total_within_one_percent(result):
+    assert result["total_score"] == pytest.approx(595.87, rel=0.01)
+    assert set(result["events"]) == {"acceleration", "skidpad", "autocross", "endurance", "efficiency"}
