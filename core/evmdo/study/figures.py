@@ -20,9 +20,13 @@ def convergence(rows: list[dict], path: Path) -> Path:
     figure, axis = plt.subplots(figsize=(7, 4))
     axis.plot(range(1, len(scores) + 1), scores, ".", ms=3, alpha=0.4, label="feasible evaluation")
     axis.plot(range(1, len(best) + 1), np.where(np.isfinite(best), best, np.nan), "-", lw=2, label="best so far")
+    finite = best[np.isfinite(best)]
+    if finite.size:  # zoom on the climb of the best; far-off points (e.g. an unfinished endurance) drop out
+        span = max(finite[-1] - finite[0], 1.0)
+        axis.set_ylim(finite[0] - 0.5 * span, finite[-1] + 0.2 * span)
     axis.set_xlabel("evaluation")
     axis.set_ylabel("objective points")
-    axis.legend()
+    axis.legend(loc="lower right")
     axis.grid(alpha=0.3)
     figure.tight_layout()
     figure.savefig(path, dpi=110)

@@ -41,7 +41,7 @@ def _table(header: list[str], rows: list[list[Any]]) -> str:
 
 def active_bounds(config: StudyConfig, x: dict[str, Any]) -> list[str]:
     found = []
-    for v in config.variables:
+    for v in config.free_variables:
         span = v.upper - v.lower
         if x[v.name] - v.lower <= ACTIVE_BOUND_FRACTION * span:
             found.append(f"`{v.name}` = {_fmt(x[v.name])} at its lower bound {_fmt(v.lower)}")
@@ -147,7 +147,8 @@ def write_report(run_dir: Path, manager: EvmdoPluginManager) -> Path:
             "![scores](scores.png)",
             "## Optimal variables (tables 5.6, 5.12)",
             _table(["variable", "baseline", "optimum", "lower", "upper"],
-                   [[k, baseline["variables"][k], v, *bounds[k]] for k, v in best["variables"].items()]),
+                   [[k + (" (fixed)" if k in config.fix else ""), baseline["variables"][k], v, *bounds[k]]
+                    for k, v in best["variables"].items()]),
             "## Subsystem designs (tables 5.7, 5.13)",
             *[f"**{role}** ({'feasible' if d['feasible'] else 'infeasible'}): design "
               + ", ".join(f"{k}={_fmt(v)}" for k, v in d["design"].items()) + "; outputs "
