@@ -104,3 +104,12 @@ def test_changed_training_data_is_refused(tmp_path):
     (tmp_path / "bad.json").write_text(json.dumps({**document, "format": "pickle"}))
     with pytest.raises(InputError, match="format"):
         AeroSurrogate.load(tmp_path / "bad.json")
+
+
+def test_plugin_import_and_default_load_do_not_import_smt():
+    import subprocess
+    import sys
+
+    code = ("import sys, evmdo_aero.plugin; from evmdo_aero.surrogate import AeroSurrogate; AeroSurrogate.load(); "
+            "print('smt' in sys.modules)")
+    assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip() == "False"
