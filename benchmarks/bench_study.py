@@ -10,16 +10,20 @@ passes so both passes do the same work.
 
 from __future__ import annotations
 
-import argparse
-import random
-import statistics
-import time
-from pathlib import Path
+import os
 
-from evmdo.plugins import get_plugin_manager
-from evmdo.study.config import load_study
-from evmdo.study.parallel import InlineExecutor, LocalPoolExecutor
-from evmdo.study.problem import build_problem
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # as the evmdo CLI does
+
+import argparse  # noqa: E402
+import random  # noqa: E402
+import statistics  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from evmdo.plugins import get_plugin_manager  # noqa: E402
+from evmdo.study.config import load_study  # noqa: E402
+from evmdo.study.parallel import InlineExecutor, LocalPoolExecutor  # noqa: E402
+from evmdo.study.problem import build_problem  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 

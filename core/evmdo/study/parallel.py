@@ -11,6 +11,11 @@ _WORKER_STATE: dict[str, Any] = {}
 
 
 def _install(function: Callable) -> None:
+    # Two workers with multi-threaded BLAS each oversubscribe the cores: on the 2-core reference
+    # machine that turned a 1.85x speed-up into a 0.86x slow-down. The models' matrices are small.
+    from threadpoolctl import threadpool_limits
+
+    _WORKER_STATE["blas_limit"] = threadpool_limits(limits=1)
     _WORKER_STATE["function"] = function
 
 
