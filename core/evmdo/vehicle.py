@@ -33,7 +33,7 @@ def plugin_for_role(role: str, section: Mapping[str, Any], manager: EvmdoPluginM
     if name is None:
         name = role if role in available else role.rsplit("_", 1)[0]
     if name not in available:
-        raise PluginError(f"{role}: {manager._missing('subsystem', name, sorted(available))}")
+        raise PluginError(manager._missing("subsystem", name, sorted(available)))
     return available[name]
 
 
@@ -56,7 +56,10 @@ def contribution_for(role: str, section: Any, manager: EvmdoPluginManager,
         literal = dict(section["contribution"])
         literal.setdefault("role", role)
         return parse_model(VehicleContribution, literal, source, f"{role}.contribution"), None
-    subsystem = plugin_for_role(role, section, manager)
+    try:
+        subsystem = plugin_for_role(role, section, manager)
+    except PluginError as error:
+        raise PluginError(f"{source}: key '{role}': {error}" if source else str(error)) from None
     try:
         evaluation = subsystem.evaluate(role_design(section))
     except InputError as error:
