@@ -9,4 +9,5 @@ subsystems:
 powertrain: {endurance_power_limit_W: power_W}
 simulator: toy
 budget: 60
+workers: 1
 seed: 1

@@ -76,7 +76,7 @@ class StudyConfig(Contract):
     simulator: str | None = Field(None, description="Lap simulator plugin (the only installed one when omitted).")
     budget: int = Field(500, ge=1, description="System-level evaluation budget (NOMAD MAX_BB_EVAL).")
     seed: int = Field(0, description="NOMAD seed; the same seed reproduces the run.")
-    workers: int = Field(1, ge=1, description="Local worker processes evaluating NOMAD blocks or swept studies.")
+    workers: int | None = Field(None, ge=1, description="Local worker processes evaluating NOMAD blocks or swept studies (default: one per CPU core).")
     block_size: int | None = Field(None, ge=1, description="NOMAD block size (default: twice the number of workers, 1 for one worker).")
     fix: dict[str, float] = Field(default_factory=dict, description="System variables held at a value instead of optimised (e.g. the targets of a frozen subsystem).")
     sweep: SweepConfig | None = Field(None, description="Run one study per fixed design of a role.")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import functools
 import json
 import math
+import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -43,6 +44,11 @@ class StudyOutcome:
         if self.members:
             data["members"] = [m.as_json() for m in self.members]
         return data
+
+
+def _workers(requested: int | None, config: StudyConfig) -> int:
+    """--workers, else the study's setting, else one worker per CPU core: a local process pool."""
+    return requested or config.workers or os.cpu_count() or 1
 
 
 def vehicle_summary(variables: dict[str, Any], result, weights: dict[str, float]) -> dict[str, Any]:
@@ -87,7 +93,7 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
     recorder.set_meta("baseline", baseline)
     recorded = recorder.recorded()
     replayed = 0
-    executor = make_executor(coordinator.evaluate, workers or config.workers, scheduler)
+    executor = make_executor(coordinator.evaluate, _workers(workers, config), scheduler)
     bar, task = _progress(progress, config.budget, config.name)
     best_score = -math.inf
 
@@ -168,7 +174,7 @@ def run_study(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMana
     member_config = config.model_copy(update={"sweep": None, "workers": 1})
     jobs = [(member_config.model_copy(update={"name": f"{config.name}-{label}"}), baseline_path, run_dir / label,
              resume, {sweep.role: design}) for label, design in zip(labels, sweep.designs)]
-    executor = make_executor(functools.partial(_member, manager), workers or config.workers, scheduler)
+    executor = make_executor(functools.partial(_member, manager), _workers(workers, config), scheduler)
     try:
         members = executor.map(jobs)
     finally:
