@@ -19,7 +19,6 @@ from .data import packaged_csv, packaged_json
 FACTORS = "agma_factors.json"
 J_TABLE = "geometry_factor_j_20deg_hpstc.csv"
 LARGEST_TABULATED_TEETH = 135
-TOOTH_LOOKUP_LIMIT = 400
 
 
 def factors() -> dict:
@@ -29,10 +28,11 @@ def factors() -> dict:
 
 @lru_cache(maxsize=1)
 def _bending_geometry_lookup() -> np.ndarray:
-    """J[own teeth, mating teeth] for integer counts up to TOOTH_LOOKUP_LIMIT.
+    """J[own teeth, mating teeth] for integer counts up to LARGEST_TABULATED_TEETH.
 
     The AGMA chart is interpolated bilinearly in 1/N (J is close to linear in it) and
-    extrapolated the same way below 21 teeth; mating counts above 135 are clamped.
+    extrapolated the same way below 21 teeth; counts above 135 are clamped to 135 (on lookup,
+    so the grid stops there).
     """
     table = packaged_csv(J_TABLE)
     counts = np.unique(table["pinion_teeth"])
@@ -42,18 +42,17 @@ def _bending_geometry_lookup() -> np.ndarray:
         grid[i, k], grid[k, i] = jp, jg  # grid[own, mate]
     inverse = 1.0 / counts[::-1]
     interpolate = RegularGridInterpolator((inverse, inverse), grid[::-1, ::-1], bounds_error=False, fill_value=None)
-    teeth = np.arange(TOOTH_LOOKUP_LIMIT + 1, dtype=float)
+    teeth = np.arange(LARGEST_TABULATED_TEETH + 1, dtype=float)
     teeth[:2] = 2.0  # rows 0 and 1 are never looked up; keep them finite
-    clamped = np.minimum(teeth, LARGEST_TABULATED_TEETH)
-    own, mate = np.meshgrid(1.0 / clamped, 1.0 / clamped, indexing="ij")
+    own, mate = np.meshgrid(1.0 / teeth, 1.0 / teeth, indexing="ij")
     return interpolate(np.stack([own, mate], axis=-1))
 
 
 def bending_geometry_factor(own_teeth, mating_teeth):
     """AGMA J of a 20 deg full-depth tooth loaded at the highest point of single-tooth contact."""
     lookup = _bending_geometry_lookup()
-    own = np.minimum(np.asarray(own_teeth, dtype=np.int64), TOOTH_LOOKUP_LIMIT)
-    mate = np.minimum(np.asarray(mating_teeth, dtype=np.int64), TOOTH_LOOKUP_LIMIT)
+    own = np.minimum(np.asarray(own_teeth, dtype=np.int64), LARGEST_TABULATED_TEETH)
+    mate = np.minimum(np.asarray(mating_teeth, dtype=np.int64), LARGEST_TABULATED_TEETH)
     return lookup[own, mate]
 
 

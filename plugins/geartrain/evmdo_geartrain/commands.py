@@ -1,4 +1,4 @@
-"""Plugin commands: ``evmdo subsystem geartrain durability|thesis|standin-spectrum``."""
+"""Plugin commands: ``evmdo subsystem geartrain durability|thesis|standin-spectrum|tooth-sets``."""
 
 from __future__ import annotations
 
@@ -74,6 +74,12 @@ def _standin(args: argparse.Namespace) -> dict:
     return {"output": str(output), "lap_time_s": lap_time_s, "repeat": spectrum.repeat, "source": spectrum.source}
 
 
+def _tooth_sets(args: argparse.Namespace) -> list[dict]:
+    from .tooth_set_file import SHIPPED_SETTINGS, write_tooth_sets
+
+    return [write_tooth_sets(planets, diameter_in) for planets, diameter_in in SHIPPED_SETTINGS]
+
+
 def geartrain_commands() -> list[PluginCommand]:
     """The plugin's extra commands."""
     def durability_arguments(parser: argparse.ArgumentParser) -> None:
@@ -98,4 +104,8 @@ def geartrain_commands() -> list[PluginCommand]:
         PluginCommand(group=GROUP, name="standin-spectrum",
                       help="Write the stand-in autocross x 440 load spectrum (point-mass lap, for use without the lapsim)",
                       add_arguments=standin_arguments, run=_standin, render=lambda r: f"wrote {r['output']} ({r['lap_time_s']:.2f} s per lap)"),
+        PluginCommand(group=GROUP, name="tooth-sets",
+                      help="Re-enumerate the shipped candidate tooth sets (after a change to the rules, kinematics or mass model)",
+                      add_arguments=lambda parser: None, run=_tooth_sets,
+                      render=lambda rows: "\n".join(f"wrote {r['output']} ({r['tooth_sets']} tooth sets, {r['bytes']} bytes)" for r in rows)),
     ]

@@ -15,7 +15,7 @@ def evmdo_register_subsystems(register) -> None:
 
 @hookimpl
 def evmdo_register_commands(register) -> None:
-    """``evmdo subsystem geartrain durability|thesis|standin-spectrum``."""
+    """``evmdo subsystem geartrain durability|thesis|standin-spectrum|tooth-sets``."""
     from .commands import geartrain_commands
 
     for command in geartrain_commands():
