@@ -6,6 +6,8 @@ import argparse
 
 from evmdo.commands import PluginCommand
 
+from .kriging import KERNELS, TRENDS
+
 
 def _train_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("csv", nargs="?", default=None,
@@ -15,12 +17,15 @@ def _train_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--holdout", type=float, default=0.2, help="fraction of rows held out to measure the error (0: none)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the hold-out split and the hyperparameter search")
     parser.add_argument("--n-start", type=int, default=1, help="multistarts of smt's likelihood optimisation")
+    parser.add_argument("--kernel", choices=KERNELS, default="matern52", help="smt correlation kernel")
+    parser.add_argument("--trend", choices=TRENDS, default="constant", help="smt regression trend")
 
 
 def _train(args: argparse.Namespace) -> dict:
     from .training import train
 
-    document = train(args.csv, args.output, holdout_fraction=args.holdout, seed=args.seed, n_start=args.n_start)
+    document = train(args.csv, args.output, holdout_fraction=args.holdout, seed=args.seed, n_start=args.n_start,
+                     poly=args.trend, corr=args.kernel)
     return {"written": document["written"], "training_data": document["training_data"],
             "holdout": document["holdout"], "theta": {k: v["theta"] for k, v in document["models"].items()}}
 

@@ -1,8 +1,10 @@
-"""Ordinary/universal Kriging with a squared-exponential kernel, as smt's ``KRG`` computes it.
+"""Ordinary/universal Kriging as smt's ``KRG`` computes it, at fixed hyperparameters.
 
-:func:`condition_kriging` repeats smt's algebra at fixed hyperparameters (standardisation,
-Cholesky, QR least squares for the trend); :class:`KrigingPredictor` is smt's predictor
+:func:`condition_kriging` repeats smt's algebra (standardisation, Cholesky, QR least squares
+for the trend); :class:`KrigingPredictor` is smt's predictor
 ``y = mean + std * (f(x) beta + r(x) gamma)``, vectorised over many points and tensor grids.
+Kernels: smt's ``squar_exp`` and ``matern52``, both products of one factor per input; trends:
+``constant``, ``linear``, ``quadratic`` (smt's regression terms, in smt's order).
 """
 
 from __future__ import annotations
@@ -11,13 +13,31 @@ from dataclasses import dataclass
 
 import numpy as np
 
+KERNELS = ("squar_exp", "matern52")
+TRENDS = ("constant", "linear", "quadratic")
+SQRT5 = np.sqrt(5.0)
 
-def _trend_matrix(normalised: np.ndarray, poly: str) -> np.ndarray:
-    ones = np.ones((len(normalised), 1))
-    return ones if poly == "constant" else np.hstack([ones, normalised])
+
+def correlation_factor(difference: np.ndarray, theta: float, corr: str) -> np.ndarray:
+    """smt's one-input factor of the product kernel at normalised ``difference``."""
+    if corr == "squar_exp":
+        return np.exp(-theta * difference**2)
+    scaled = theta * np.abs(difference)  # smt's matern52: theta multiplies |d|
+    return (1.0 + SQRT5 * scaled + 5.0 / 3.0 * scaled**2) * np.exp(-SQRT5 * scaled)
 
 
-def condition_kriging(inputs: np.ndarray, values: np.ndarray, theta, poly: str, nugget: float) -> "KrigingPredictor":
+def trend_terms(normalised: list[np.ndarray], poly: str) -> list[np.ndarray]:
+    """smt's regression terms ``[1, x_k, x_k x_l (l >= k)]`` of broadcastable normalised inputs."""
+    terms = [np.ones_like(np.asarray(normalised[0], float))]
+    if poly in ("linear", "quadratic"):
+        terms += list(normalised)
+    if poly == "quadratic":
+        terms += [normalised[k] * normalised[l] for k in range(len(normalised)) for l in range(k, len(normalised))]
+    return terms
+
+
+def condition_kriging(inputs: np.ndarray, values: np.ndarray, theta, poly: str, nugget: float,
+                      corr: str = "squar_exp") -> "KrigingPredictor":
     """smt's ordinary/universal Kriging conditioned on (inputs, values) at fixed ``theta``, in numpy."""
     from scipy import linalg
 
@@ -26,23 +46,23 @@ def condition_kriging(inputs: np.ndarray, values: np.ndarray, theta, poly: str, 
     y_mean, y_std = float(values.mean()), float(values.std(ddof=1)) or 1.0
     normalised, y_normalised = (inputs - x_offset) / x_scale, (values - y_mean) / y_std
     theta = np.asarray(theta, float)
-    distance = np.zeros((len(normalised), len(normalised)))
+    correlation = np.ones((len(normalised), len(normalised)))
     for k, column in enumerate(normalised.T):  # one input at a time: no nt x nt x d temporary
-        distance += theta[k] * (column[:, None] - column[None, :]) ** 2
-    correlation = np.exp(-distance)
+        correlation *= correlation_factor(column[:, None] - column[None, :], theta[k], corr)
     np.fill_diagonal(correlation, 1.0 + nugget)
     cholesky = linalg.cholesky(correlation, lower=True)
-    trend = linalg.solve_triangular(cholesky, _trend_matrix(normalised, poly), lower=True)
+    regression = np.column_stack(trend_terms(list(normalised.T), poly))
+    trend = linalg.solve_triangular(cholesky, regression, lower=True)
     y_whitened = linalg.solve_triangular(cholesky, y_normalised, lower=True)
     q, r = linalg.qr(trend, mode="economic")
     beta = linalg.solve_triangular(r, q.T @ y_whitened)
     gamma = linalg.solve_triangular(cholesky.T, y_whitened - trend @ beta)
-    return KrigingPredictor(x_offset, x_scale, normalised, y_mean, y_std, theta, beta, gamma)
+    return KrigingPredictor(x_offset, x_scale, normalised, y_mean, y_std, theta, beta, gamma, poly, corr)
 
 
 @dataclass(frozen=True)
 class KrigingPredictor:
-    """The arrays of one trained smt KRG (squared-exponential kernel, constant or linear trend)."""
+    """The arrays of one trained smt KRG (a kernel of :data:`KERNELS`, a trend of :data:`TRENDS`)."""
 
     x_offset: np.ndarray
     x_scale: np.ndarray
@@ -52,31 +72,39 @@ class KrigingPredictor:
     theta: np.ndarray
     beta: np.ndarray
     gamma: np.ndarray
+    poly: str = "constant"
+    corr: str = "squar_exp"
 
     @classmethod
     def from_smt(cls, model) -> "KrigingPredictor":
-        if model.options["corr"] != "squar_exp" or model.options["poly"] not in ("constant", "linear"):
-            raise ValueError("KrigingPredictor supports squar_exp kernels with a constant or linear trend")
+        corr, poly = model.options["corr"], model.options["poly"]
+        if corr not in KERNELS or poly not in TRENDS:
+            raise ValueError(f"KrigingPredictor supports kernels {KERNELS} and trends {TRENDS}, not {corr!r} / {poly!r}")
         return cls(np.asarray(model.X_offset, float), np.asarray(model.X_scale, float), np.asarray(model.X_norma, float),
                    float(np.ravel(model.y_mean)[0]), float(np.ravel(model.y_std)[0]), np.asarray(model.optimal_theta, float),
-                   np.ravel(model.optimal_par["beta"]), np.ravel(model.optimal_par["gamma"]))
+                   np.ravel(model.optimal_par["beta"]), np.ravel(model.optimal_par["gamma"]), poly, corr)
 
     def _trend(self, normalised: list[np.ndarray]):
-        trend = self.beta[0]
-        for k, x in enumerate(normalised if len(self.beta) > 1 else []):
-            trend = trend + self.beta[1 + k] * x
-        return trend
+        return sum(b * term for b, term in zip(self.beta, trend_terms(normalised, self.poly)))
+
+    def _correlation(self, normalised: np.ndarray) -> np.ndarray:
+        """Correlation of ``normalised`` points (n x d) with every training point (n x nt)."""
+        if self.corr == "squar_exp":
+            # sum_k theta_k (a_k - b_k)^2 expanded into matrix products: no n x nt x d temporary
+            weighted = (normalised**2) @ self.theta
+            distance = weighted[:, None] + ((self.x_train_normalised**2) @ self.theta)[None, :] \
+                - 2.0 * (normalised * self.theta) @ self.x_train_normalised.T
+            return np.exp(-np.maximum(distance, 0.0))
+        correlation = np.ones((len(normalised), len(self.x_train_normalised)))
+        for k in range(normalised.shape[1]):
+            correlation *= correlation_factor(normalised[:, k, None] - self.x_train_normalised[None, :, k], self.theta[k], self.corr)
+        return correlation
 
     def predict(self, points: np.ndarray) -> np.ndarray:
         """Predictions at ``points`` (n x d)."""
         normalised = (np.atleast_2d(points) - self.x_offset) / self.x_scale
-        # sum_k theta_k (a_k - b_k)^2 expanded into matrix products: no n x nt x d temporary
-        weighted = (normalised**2) @ self.theta
-        distance = weighted[:, None] + ((self.x_train_normalised**2) @ self.theta)[None, :] \
-            - 2.0 * (normalised * self.theta) @ self.x_train_normalised.T
-        correlation = np.exp(-np.maximum(distance, 0.0))
         trend = self._trend(list(normalised.T))
-        return self.y_mean + self.y_std * (trend + correlation @ self.gamma)
+        return self.y_mean + self.y_std * (trend + self._correlation(normalised) @ self.gamma)
 
     def predict_grid(self, fixed: np.ndarray, axes: list[np.ndarray]) -> np.ndarray:
         """Predictions on the tensor grid of ``axes`` (the last inputs) at ``fixed`` first inputs.
@@ -87,12 +115,14 @@ class KrigingPredictor:
         """
         n_fixed = len(fixed)
         fixed_normalised = (np.asarray(fixed, float) - self.x_offset[:n_fixed]) / self.x_scale[:n_fixed]
-        weight = self.gamma * np.exp(-((fixed_normalised - self.x_train_normalised[:, :n_fixed]) ** 2) @ self.theta[:n_fixed])
+        weight = self.gamma.copy()
+        for k, value in enumerate(fixed_normalised):
+            weight *= correlation_factor(value - self.x_train_normalised[:, k], self.theta[k], self.corr)
         factors, axes_normalised = [], []
         for j, axis in enumerate(axes, start=n_fixed):
             normalised = (np.asarray(axis, float) - self.x_offset[j]) / self.x_scale[j]
             axes_normalised.append(normalised)
-            factors.append(np.exp(-self.theta[j] * (normalised[:, None] - self.x_train_normalised[None, :, j]) ** 2))
+            factors.append(correlation_factor(normalised[:, None] - self.x_train_normalised[None, :, j], self.theta[j], self.corr))
         # broadcast all axes but the last, then one matrix product over the training points
         partial = weight
         for factor in factors[:-1]:

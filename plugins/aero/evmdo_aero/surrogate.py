@@ -30,7 +30,7 @@ import numpy as np
 from evmdo.errors import InputError
 
 from .doe import INPUTS, OUTPUTS, read_doe
-from .kriging import KrigingPredictor, condition_kriging
+from .kriging import KERNELS, TRENDS, KrigingPredictor, condition_kriging
 
 FORMAT = "evmdo-aero-surrogate/1"
 PACKAGED_JSON = Path(__file__).parent / "data" / "surrogate.json"
@@ -112,13 +112,13 @@ def _load_cached(path: Path, _mtime_ns: int, with_smt: bool) -> AeroSurrogate:
     smt_models, predictors = {}, {}
     for j, name in enumerate(OUTPUTS):
         spec = document["models"][name]
-        if spec["corr"] != "squar_exp" or spec["poly"] not in ("constant", "linear"):
+        if spec["corr"] not in KERNELS or spec["poly"] not in TRENDS:
             raise InputError(f"unsupported kernel {spec['corr']!r} / trend {spec['poly']!r}", source=str(path), key=f"models.{name}")
         if with_smt:
             model = build_krg(inputs, outputs[:, j], theta=spec["theta"], poly=spec["poly"], corr=spec["corr"], nugget=spec["nugget"])
             smt_models[name], predictors[name] = model, KrigingPredictor.from_smt(model)
         else:
-            predictors[name] = condition_kriging(inputs, outputs[:, j], spec["theta"], spec["poly"], spec["nugget"])
+            predictors[name] = condition_kriging(inputs, outputs[:, j], spec["theta"], spec["poly"], spec["nugget"], spec["corr"])
     return AeroSurrogate(predictors, document, csv_path, smt_models)
 
 

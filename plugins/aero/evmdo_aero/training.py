@@ -19,6 +19,7 @@ import numpy as np
 from evmdo.errors import InputError
 
 from .doe import INPUTS, OUTPUTS, read_doe
+from .kriging import KERNELS, TRENDS
 from .surrogate import FORMAT, PACKAGED_JSON, build_krg, file_sha256
 
 PACKAGED_CSV = PACKAGED_JSON.parent / "doe_standin.csv"
@@ -54,18 +55,26 @@ def _version(distribution: str) -> str:
 
 
 def train(csv_path: str | Path | None = None, output_path: str | Path | None = None, *, holdout_fraction: float = 0.2,
-          seed: int = 0, n_start: int = 1, poly: str = "constant") -> dict:
-    """Fit, measure and write the surrogate JSON; return the JSON document."""
+          seed: int = 0, n_start: int = 1, poly: str = "constant", corr: str = "matern52") -> dict:
+    """Fit, measure and write the surrogate JSON; return the JSON document.
+
+    ``corr`` is smt's kernel (``matern52`` by default: on the stand-in DOE it halves the worst
+    hold-out error of the squared exponential, see the README), ``poly`` its regression trend.
+    """
     csv_path = Path(csv_path or PACKAGED_CSV)
     output_path = Path(output_path) if output_path else default_output_path(csv_path)
+    if corr not in KERNELS:
+        raise InputError(f"kernel must be one of {list(KERNELS)}, got {corr!r}", key="corr")
+    if poly not in TRENDS:
+        raise InputError(f"trend must be one of {list(TRENDS)}, got {poly!r}", key="poly")
     if not 0.0 <= holdout_fraction < 0.9:
         raise InputError(f"holdout fraction must be in [0, 0.9), got {holdout_fraction}", key="holdout")
     inputs, outputs = read_doe(csv_path)
     fit_rows, holdout_rows = holdout_split(len(inputs), holdout_fraction, seed)
     models, holdout = {}, {}
     for j, name in enumerate(OUTPUTS):
-        fitted = build_krg(inputs[fit_rows], outputs[fit_rows, j], poly=poly, n_start=n_start, seed=seed)
-        models[name] = {"theta": [float(t) for t in np.ravel(fitted.optimal_theta)], "poly": poly, "corr": "squar_exp",
+        fitted = build_krg(inputs[fit_rows], outputs[fit_rows, j], poly=poly, corr=corr, n_start=n_start, seed=seed)
+        models[name] = {"theta": [float(t) for t in np.ravel(fitted.optimal_theta)], "poly": poly, "corr": corr,
                         "nugget": float(fitted.options["nugget"])}
         if len(holdout_rows):
             output_range = float(np.ptp(outputs[:, j])) or 1.0

@@ -113,3 +113,22 @@ def test_plugin_import_and_default_load_do_not_import_smt():
     code = ("import sys, evmdo_aero.plugin; from evmdo_aero.surrogate import AeroSurrogate; AeroSurrogate.load(); "
             "print('smt' in sys.modules)")
     assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip() == "False"
+
+
+@pytest.mark.parametrize("corr,poly", [("squar_exp", "constant"), ("squar_exp", "quadratic"), ("matern52", "linear")])
+def test_numpy_kriging_equals_smt_for_every_supported_kernel_and_trend(corr, poly):
+    """The loader accepts every kernel/trend pair `train` can write: each must rebuild as smt does."""
+    from evmdo_aero.kriging import condition_kriging
+    from evmdo_aero.surrogate import build_krg
+
+    inputs, outputs = read_doe(AeroSurrogate.load(PACKAGED_JSON).training_csv)
+    inputs, values, theta = inputs[:80], outputs[:80, 1], [0.05, 0.08, 0.06, 0.3, 0.4, 0.3]
+    model = build_krg(inputs, values, theta=theta, poly=poly, corr=corr, nugget=1e-10)
+    fast = condition_kriging(inputs, values, theta, poly, 1e-10, corr)
+    points = latin_hypercube(40, STANDIN_RANGES, seed=5)
+    assert fast.predict(points) == pytest.approx(np.ravel(model.predict_values(points)), rel=1e-7, abs=1e-9)
+    speed, front, rear = np.array([3.0, 30.0]), np.array([5.0, 40.0]), np.array([12.0, 50.0, 58.0])
+    mesh = np.stack(np.meshgrid(speed, front, rear, indexing="ij"), axis=-1).reshape(-1, 3)
+    grid_points = np.column_stack([np.tile([1.0, -2.0, 3.5], (len(mesh), 1)), mesh])
+    grid = fast.predict_grid(np.array([1.0, -2.0, 3.5]), [speed, front, rear])
+    assert grid.ravel() == pytest.approx(np.ravel(model.predict_values(grid_points)), rel=1e-7, abs=1e-9)
