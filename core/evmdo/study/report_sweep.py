@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from ..contracts import EVENTS
 from ..plugins import EvmdoPluginManager
 from .recorder import Recorder
 
@@ -25,7 +26,7 @@ def write_sweep_report(run_dir: Path, manager: EvmdoPluginManager, top: int = 10
             members.append((label, member_dir, best, fixed))
             write_report(member_dir, manager)
     members.sort(key=lambda m: -m[2]["total_score"])
-    events = ["acceleration", "skidpad", "autocross", "endurance", "efficiency"]
+    events = [e for e in EVENTS if members and e in members[0][2]["events"]]
     score_rows = [[label] + [best["events"][e]["score"] for e in events] + [best["total_score"]]
                   for label, _, best, _ in members[:top]]
     variable_names = list(members[0][2]["variables"]) if members else []

@@ -1,0 +1,46 @@
+"""`evmdo report`: Markdown tables and PNG figures of a recorded run, and of a sweep."""
+
+from pathlib import Path
+
+import pytest
+
+from evmdo.errors import InputError
+from evmdo.study.config import load_study
+from evmdo.study.report import write_report
+from evmdo.study.runner import run_study
+from evmdo.testing import blocked_plugin_manager
+from evmdo_test_support import toy_vehicle
+
+STUDY = Path(__file__).parent / "data" / "toy_study.yaml"
+
+
+@pytest.fixture
+def manager():
+    return blocked_plugin_manager(toy_vehicle)
+
+
+def test_report_of_a_run(manager, tmp_path):
+    config, baseline = load_study(STUDY, ["budget=40"])
+    run_study(config, baseline, manager, tmp_path, progress=False)
+    text = write_report(tmp_path, manager).read_text()
+    for heading in ("Scores, baseline against optimum", "Optimal variables", "Subsystem designs",
+                    "Lap outputs and energy", "Speed differences", "Active bounds", "Against the thesis"):
+        assert heading in text
+    assert "`power_W`" in text and "lower bound" in text  # the efficiency gain drives power to its bound
+    for figure in ("convergence.png", "scores.png", "speed_difference_acceleration.png"):
+        assert (tmp_path / figure).stat().st_size > 1000
+
+
+def test_report_of_a_sweep_ranks_its_members(manager, tmp_path):
+    config, baseline = load_study(STUDY, ["budget=15"])
+    config = config.model_validate({**config.model_dump(), "sweep": {
+        "role": "gear", "designs": [{"ratio": 14.0}, {"ratio": 11.9}], "labels": ["r14", "r119"]}})
+    run_study(config, baseline, manager, tmp_path, progress=False, workers=1)
+    text = write_report(tmp_path, manager).read_text()
+    assert text.index("| r119 |") < text.index("| r14 |")  # 11.9 is the better ratio
+    assert (tmp_path / "r14" / "report.md").is_file()
+
+
+def test_report_of_an_empty_folder_is_an_input_error(manager, tmp_path):
+    with pytest.raises(InputError, match="run.sqlite"):
+        write_report(tmp_path, manager)
