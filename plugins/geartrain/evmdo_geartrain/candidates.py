@@ -2,9 +2,8 @@
 
 The tooth sets themselves (``tooth_sets``) depend only on the planet count and the diameter
 limit; they come from the shipped data file when it is current (``tooth_set_file``). Each set
-appears twice, ring output first, then carrier output. Everything but the gear ratio is the
-same for both, so it is computed once per set. The table is built once per setting and reused
-for every target.
+appears twice, ring output first, then carrier output. The table is built once per setting
+and reused for every target.
 """
 
 from __future__ import annotations
@@ -25,48 +24,57 @@ __all__ = ["DIAMETRAL_PITCHES", "TEETH_MAX", "TEETH_MIN", "CandidateTable", "can
 
 @dataclass(frozen=True)
 class CandidateTable:
-    """Columns of admissible tooth sets, one row per set and output configuration."""
+    """Admissible tooth sets, one row per set and output configuration.
 
-    dp1: np.ndarray
-    dp2: np.ndarray
-    n1: np.ndarray
-    n2: np.ndarray
-    n3: np.ndarray
-    n4: np.ndarray
-    ring_output: np.ndarray
-    gear_ratio: np.ndarray
-    fw1_bounds_in: tuple[np.ndarray, np.ndarray]
-    fw2_bounds_in: tuple[np.ndarray, np.ndarray]
-    mass_per_fw_kg_per_in: tuple[np.ndarray, np.ndarray]
+    Rows 0..n-1 are the n tooth sets with ring output, rows n..2n-1 the same sets with carrier
+    output. The gear ratio and the mass at the narrowest face widths (a lower bound on the
+    durable mass) are stored per row, because every target scans them. Everything else is the
+    same in both configurations and is derived only for the rows asked for: the branch and
+    bound visits a few hundred, and a process's first call stays fast.
+    """
+
+    tooth_sets: np.ndarray  # (6, n): dp1, dp2, n1, n2, n3, n4, as stored (uint8 from the shipped file)
+    planets: int
+    gear_ratio: np.ndarray  # (2n,)
+    lightest_mass_kg: np.ndarray  # (2n,)
 
     def __len__(self) -> int:
-        return self.n1.size
+        return self.gear_ratio.size
 
-    lightest_mass_kg: np.ndarray  # mass at the narrowest allowed face widths: a lower bound on the durable mass
+    def _sets(self, index) -> np.ndarray:
+        return self.tooth_sets[:, np.asarray(index) % self.tooth_sets.shape[1]]
 
     def rows(self, index) -> dict[str, np.ndarray]:
         """The design columns of the selected rows (face widths not included)."""
-        return {k: getattr(self, k)[index] for k in ("dp1", "dp2", "n1", "n2", "n3", "n4", "ring_output")}
+        dp1, dp2, n1, n2, n3, n4 = self._sets(index)
+        teeth = {k: v.astype(np.int64) for k, v in zip(("n1", "n2", "n3", "n4"), (n1, n2, n3, n4))}
+        return {"dp1": dp1.astype(float), "dp2": dp2.astype(float), **teeth,
+                "ring_output": np.asarray(index) < self.tooth_sets.shape[1]}
+
+    def face_width_bounds_in(self, index) -> tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
+        """(lightest, widest) allowed FW1 and (lightest, widest) allowed FW2 of the selected rows."""
+        dp1, dp2, n1, _, n3, _ = self._sets(index)
+        return face_width_bounds_in(dp1.astype(float), n1), face_width_bounds_in(dp2.astype(float), n3)
+
+    def mass_per_fw_kg_per_in(self, index) -> tuple[np.ndarray, np.ndarray]:
+        """Mass per inch of FW1 and of FW2 of the selected rows, kg/in."""
+        dp1, dp2, n1, n2, n3, n4 = self._sets(index)
+        return stage_mass_coefficients_kg_per_in(n1, n2, n3, n4, dp1.astype(float), dp2.astype(float), self.planets)
 
 
 def table_from_tooth_sets(sets: np.ndarray, planets: int) -> CandidateTable:
-    """The candidate table of tooth sets given as rows (dp1, dp2, n1, n2, n3, n4), shape (6, sets)."""
+    """The candidate table of tooth sets given as integer rows (dp1, dp2, n1, n2, n3, n4), shape (6, sets).
+
+    Every formula below converts to float first, so the storage's integer type does not matter.
+    """
     dp1, dp2, n1, n2, n3, n4 = sets
     dp1, dp2 = dp1.astype(float), dp2.astype(float)
     stepped = stepped_ratio(n1, n2, n3, n4)
-    fw1_bounds, fw2_bounds = face_width_bounds_in(dp1, n1), face_width_bounds_in(dp2, n3)
+    fw1_min, fw2_min = face_width_bounds_in(dp1, n1)[0], face_width_bounds_in(dp2, n3)[0]
     per_fw = stage_mass_coefficients_kg_per_in(n1, n2, n3, n4, dp1, dp2, planets)
-    lightest = per_fw[0] * fw1_bounds[0] + per_fw[1] * fw2_bounds[0]
-
-    def both(column: np.ndarray) -> np.ndarray:
-        return np.concatenate([column, column])
-
-    return CandidateTable(
-        dp1=both(dp1), dp2=both(dp2), n1=both(n1), n2=both(n2), n3=both(n3), n4=both(n4),
-        ring_output=np.repeat([True, False], n1.size), gear_ratio=np.concatenate([stepped + 0.0, stepped + 1.0]),
-        fw1_bounds_in=(both(fw1_bounds[0]), both(fw1_bounds[1])), fw2_bounds_in=(both(fw2_bounds[0]), both(fw2_bounds[1])),
-        mass_per_fw_kg_per_in=(both(per_fw[0]), both(per_fw[1])), lightest_mass_kg=both(lightest),
-    )
+    lightest = per_fw[0] * fw1_min + per_fw[1] * fw2_min
+    return CandidateTable(tooth_sets=sets, planets=planets, gear_ratio=np.concatenate([stepped + 0.0, stepped + 1.0]),
+                          lightest_mass_kg=np.concatenate([lightest, lightest]))
 
 
 @lru_cache(maxsize=8)

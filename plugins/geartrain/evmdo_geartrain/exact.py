@@ -21,6 +21,7 @@ from .model import DAMAGE_LIMIT_PCT, DurabilityContext
 
 CHUNK = 48
 ROOT_STEPS = 40
+COMPACT_FRACTION = 0.9  # drop converged designs from the evaluations once they are a tenth of them
 LOG_WIDTH_TOLERANCE = 1e-8  # bracket on log(face width)
 LOG_DAMAGE_TOLERANCE = 1e-6  # stop when the durable end's damage is within 1e-6 (relative) of the limit
 ROOT_LIMIT_PCT = DAMAGE_LIMIT_PCT * (1.0 - 1e-9)  # stay durable when the design is re-analysed alone
@@ -44,27 +45,38 @@ def _log_excess(load, context: DurabilityContext, log_face):
     return np.log(np.maximum(worst, 1e-30) / ROOT_LIMIT_PCT)
 
 
+def _take(load, index):
+    """The loads of the designs at ``index``."""
+    return type(load)(*(getattr(load, f)[index] for f in load.__dataclass_fields__))
+
+
 def _lightest_durable(load, context: DurabilityContext, lower, upper) -> np.ndarray:
     """Per design, the narrowest face width in [lower, upper] whose worst damage is at most 100 % (inf if none).
 
     log(damage) is nearly linear in log(F) (damage ~ F^-1/b), so an Illinois regula falsi in
-    log-log converges in a few steps; the durable end of the bracket is returned.
+    log-log converges in a few steps; the durable end of the bracket is returned. Each design's
+    iteration is its own, so converged designs are dropped from the damage evaluations.
     """
     f_low = _log_excess(load, context, np.log(lower))
     f_high = _log_excess(load, context, np.log(upper))
     result = np.where(f_low <= 0.0, lower, np.where(f_high <= 0.0, upper, np.inf))
     idx = np.flatnonzero((f_low > 0.0) & (f_high <= 0.0))
     if idx.size:
-        sub = type(load)(*(getattr(load, f)[idx] for f in load.__dataclass_fields__))
+        sub = _take(load, idx)
         x_lo, x_hi, f_lo, f_hi = np.log(lower[idx]), np.log(upper[idx]), f_low[idx], f_high[idx]
         side = np.zeros(idx.size)
+        active, active_load = np.arange(idx.size), sub  # always includes every open design
         for _ in range(ROOT_STEPS):
             open_ = (x_hi - x_lo > LOG_WIDTH_TOLERANCE) & (f_hi < -LOG_DAMAGE_TOLERANCE)
             if not np.any(open_):
                 break
             x = (x_lo * f_hi - x_hi * f_lo) / (f_hi - f_lo)
             x = np.where(np.isfinite(x) & (x > x_lo) & (x < x_hi), x, 0.5 * (x_lo + x_hi))
-            f = _log_excess(sub, context, x)
+            live = np.flatnonzero(open_)
+            if live.size < COMPACT_FRACTION * active.size:
+                active, active_load = live, _take(sub, live)
+            f = np.full(idx.size, np.nan)  # closed designs are not updated below
+            f[active] = _log_excess(active_load, context, x[active])
             durable = (f <= 0.0) & open_
             failed = (f > 0.0) & open_
             f_lo = np.where(durable & (side < 0), 0.5 * f_lo, f_lo)  # Illinois: halve the stale end
@@ -82,8 +94,12 @@ def fill_face_widths(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarra
     if todo.size == 0:
         return
     stage1, stage2 = stage_loads(table.rows(todo), context.bins, context.steel, context.planets)
-    memo.fw1_in[todo] = _lightest_durable(stage1, context, table.fw1_bounds_in[0][todo], table.fw1_bounds_in[1][todo])
-    memo.fw2_in[todo] = _lightest_durable(stage2, context, table.fw2_bounds_in[0][todo], table.fw2_bounds_in[1][todo])
+    # Both stages' roots in one batch: every row is solved on its own, so this only halves the calls.
+    both = type(stage1)(*(np.concatenate([getattr(stage1, f), getattr(stage2, f)]) for f in stage1.__dataclass_fields__))
+    fw1_bounds, fw2_bounds = table.face_width_bounds_in(todo)
+    lower, upper = np.concatenate([fw1_bounds[0], fw2_bounds[0]]), np.concatenate([fw1_bounds[1], fw2_bounds[1]])
+    widths = _lightest_durable(both, context, lower, upper)
+    memo.fw1_in[todo], memo.fw2_in[todo] = widths[:todo.size], widths[todo.size:]
 
 
 @dataclass
@@ -112,8 +128,8 @@ def branch_and_bound(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarra
         fill_face_widths(table, memo, rows[chunk], context)
         best.visited += chunk.size
         selected = rows[chunk]
-        mass = table.mass_per_fw_kg_per_in[0][selected] * memo.fw1_in[selected] \
-            + table.mass_per_fw_kg_per_in[1][selected] * memo.fw2_in[selected]
+        per_fw = table.mass_per_fw_kg_per_in(selected)
+        mass = per_fw[0] * memo.fw1_in[selected] + per_fw[1] * memo.fw2_in[selected]
         objective = np.where(np.isfinite(mass), mass + extra[chunk], np.inf)
         k = int(np.argmin(objective))
         if objective[k] < best.objective:

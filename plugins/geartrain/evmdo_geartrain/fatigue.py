@@ -46,10 +46,17 @@ class LifeCurve:
 
     def inverse_cycles_from_log_ratio(self, log_ratio):
         """1 / N_f from the log of the stress ratio: N_f = (a / ratio)^(1/b) on the ratio's segment."""
+        log_ratio = np.asarray(log_ratio, dtype=float)
         log_knee_ratio = np.log(self.high_a) - self.high_b * np.log(self.knee_cycles)
-        exponent = np.where(log_ratio >= log_knee_ratio, (log_ratio - np.log(self.low_a)) / self.low_b,
-                            (log_ratio - np.log(self.high_a)) / self.high_b)
-        return np.exp(np.minimum(exponent, 700.0))
+        # The exact optimizer's inner loop: the high-cycle line everywhere, then the few stresses
+        # above the knee overwritten, in place (the same numbers as choosing per element).
+        exponent = np.subtract(log_ratio, np.log(self.high_a), out=np.empty_like(log_ratio))
+        exponent /= self.high_b
+        low_cycle = log_ratio >= log_knee_ratio
+        exponent[low_cycle] = (log_ratio[low_cycle] - np.log(self.low_a)) / self.low_b
+        np.minimum(exponent, 700.0, out=exponent)
+        np.exp(exponent, out=exponent)
+        return exponent if exponent.ndim else exponent[()]
 
 
 @dataclass(frozen=True)

@@ -123,7 +123,10 @@ class GeartrainSubsystem(Subsystem):
     @staticmethod
     def _nested_exact(table: CandidateTable, memo: FaceWidthMemo, context, target: float, slack: float):
         """Lightest durable design in the ratio window; else the least ratio violation that is durable."""
-        excess = np.maximum(np.abs(table.gear_ratio - target) - slack, 0.0)
+        excess = table.gear_ratio - target  # in place from here: one temporary over the whole table
+        np.abs(excess, out=excess)
+        excess -= slack
+        np.maximum(excess, 0.0, out=excess)
         result = branch_and_bound(table, memo, np.flatnonzero(excess == 0.0), context)
         visited = result.visited
         if result.row is None:
@@ -134,12 +137,13 @@ class GeartrainSubsystem(Subsystem):
                     break
         if result.row is None:  # nothing durable anywhere near: closest ratio at its widest faces
             row = int(np.argmin(excess))
-            result.row, result.fw1_in, result.fw2_in = row, float(table.fw1_bounds_in[1][row]), float(table.fw2_bounds_in[1][row])
+            fw1_bounds, fw2_bounds = table.face_width_bounds_in(row)
+            result.row, result.fw1_in, result.fw2_in = row, float(fw1_bounds[1]), float(fw2_bounds[1])
         result.visited = visited
         return result
 
     @staticmethod
     def _row_design(table: CandidateTable, row: int, fw1_in: float, fw2_in: float) -> dict:
-        return {"dp1": int(table.dp1[row]), "dp2": int(table.dp2[row]), "n1": int(table.n1[row]), "n2": int(table.n2[row]),
-                "n3": int(table.n3[row]), "n4": int(table.n4[row]), "fw1_in": float(fw1_in), "fw2_in": float(fw2_in),
-                "ring_output": bool(table.ring_output[row])}
+        columns = table.rows(row)
+        design = {k: int(columns[k]) for k in ("dp1", "dp2", "n1", "n2", "n3", "n4")}
+        return design | {"fw1_in": float(fw1_in), "fw2_in": float(fw2_in), "ring_output": bool(columns["ring_output"])}

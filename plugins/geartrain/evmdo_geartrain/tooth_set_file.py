@@ -43,12 +43,12 @@ def recorded_inputs(planets: int, max_outer_diameter_in: float) -> str:
 
 
 def read_tooth_sets(path: Path, inputs: str) -> np.ndarray | None:
-    """The (6, sets) int64 rows stored at ``path`` if it was made from ``inputs``, else None."""
+    """The (6, sets) rows stored at ``path`` (small unsigned integers) if it was made from ``inputs``, else None."""
     try:
         with np.load(path, allow_pickle=False) as stored:
             if str(stored["inputs"]) != inputs:
                 return None
-            return stored["tooth_sets"].astype(np.int64)
+            return stored["tooth_sets"]
     except (OSError, KeyError, ValueError):
         return None
 

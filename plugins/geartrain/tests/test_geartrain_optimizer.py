@@ -24,7 +24,8 @@ def test_exact_matches_brute_force_over_the_window(subsystem):
     rows = np.flatnonzero(np.abs(table.gear_ratio - target) <= slack)
     memo = FaceWidthMemo.empty(len(table))
     fill_face_widths(table, memo, rows, durability_context(options))
-    masses = table.mass_per_fw_kg_per_in[0][rows] * memo.fw1_in[rows] + table.mass_per_fw_kg_per_in[1][rows] * memo.fw2_in[rows]
+    per_fw = table.mass_per_fw_kg_per_in(rows)
+    masses = per_fw[0] * memo.fw1_in[rows] + per_fw[1] * memo.fw2_in[rows]
     response = subsystem.optimize(Targets(values={"gear_ratio_target": target}))
     assert response.feasible
     assert response.outputs["mass_kg"] == pytest.approx(np.nanmin(masses), rel=1e-6)
