@@ -2,7 +2,8 @@
 
 Targets: at most 100 ms per cold call, the first call of a process included, and 1 ms per
 repeated call. The first call is measured in fresh interpreters (subprocesses, imports not
-counted: they are timed separately), median of ``--first-runs``. Run:
+counted: they are timed separately), median of ``--first-runs``; its CPU time is given too,
+because on a shared machine it is less noisy than the wall time. Run:
     python benchmarks/bench_geartrain.py [--first-runs 9]
 """
 
@@ -23,10 +24,10 @@ import json, time
 started = time.perf_counter()
 from evmdo.contracts import Targets
 from evmdo_geartrain.subsystem import GeartrainSubsystem
-imported = time.perf_counter()
+imported, cpu = time.perf_counter(), time.process_time()
 GeartrainSubsystem().optimize(Targets(values={{"gear_ratio_target": {FIRST_TARGET}}}))
-done = time.perf_counter()
-print(json.dumps({{"import_ms": 1e3 * (imported - started), "first_call_ms": 1e3 * (done - imported)}}))
+done, cpu = time.perf_counter(), time.process_time() - cpu
+print(json.dumps({{"import_ms": 1e3 * (imported - started), "first_call_ms": 1e3 * (done - imported), "first_call_cpu_ms": 1e3 * cpu}}))
 """
 
 
@@ -73,6 +74,7 @@ def main(first_runs: int = 9) -> dict:
     result = {
         "first_call_fresh_process_median_ms": statistics.median(first_ms),
         "first_call_fresh_process_max_ms": max(first_ms),
+        "first_call_fresh_process_cpu_median_ms": statistics.median(r["first_call_cpu_ms"] for r in firsts),
         "first_call_runs": first_runs,
         "import_median_ms": statistics.median(r["import_ms"] for r in firsts),
         **in_process(),
