@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any, TypeVar
@@ -15,12 +16,12 @@ Model = TypeVar("Model", bound=BaseModel)
 
 
 def load_yaml(path: str | Path, overrides: Iterable[str] = ()) -> dict[str, Any]:
-    """Load a YAML mapping from ``path`` and apply ``--set`` overrides to it."""
+    """Load a YAML mapping from ``path`` (``-`` for standard input) and apply ``--set`` overrides."""
     path = Path(path)
-    if not path.is_file():
+    if str(path) != "-" and not path.is_file():
         raise InputError("file not found", source=str(path))
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml.safe_load(sys.stdin.read() if str(path) == "-" else path.read_text())
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
