@@ -2,7 +2,8 @@
 
 Both passes are inherently sequential and run as tight loops over Python floats: each step is a
 bilinear lookup of the precomputed acceleration table at (v, v^2 |kappa|) and one constant-
-acceleration step in v^2. Everything else is vectorised.
+acceleration step in v^2. Everything else is vectorised. The lookup is written out in both
+passes on purpose: a helper call per segment would cost about a third of a pass.
 """
 
 from __future__ import annotations
