@@ -84,6 +84,7 @@ class EvmdoPluginManager:
             version = entry_point.dist.version if entry_point.dist else "?"
             info = PluginInfo(name=entry_point.name, distribution=distribution, version=version)
             self.infos.append(info)
+            module = None
             try:
                 module = entry_point.load()
                 self._pm.register(module, name=entry_point.name)
@@ -91,7 +92,7 @@ class EvmdoPluginManager:
                 info.kinds = self._kinds(module)
             except Exception as error:  # a broken plugin must not take the others down
                 info.error = f"{type(error).__name__}: {error}"
-                if self._pm.is_registered(locals().get("module")):
+                if module is not None and self._pm.is_registered(module):
                     self._pm.unregister(module)
         self._reset_caches()
 
@@ -144,7 +145,7 @@ class EvmdoPluginManager:
     def subsystem(self, name: str) -> Subsystem:
         subsystems = self.subsystems()
         if name not in subsystems:
-            raise PluginError(self._missing("subsystem", name, sorted(subsystems)))
+            raise PluginError(self.missing_message("subsystem", name, sorted(subsystems)))
         return subsystems[name]
 
     def simulator(self, name: str | None = None) -> LapSimulator:
@@ -152,10 +153,10 @@ class EvmdoPluginManager:
         if name is None and simulators:
             return next(iter(simulators.values()))
         if name not in simulators:
-            raise PluginError(self._missing("lap simulator", name or "(any)", sorted(simulators)))
+            raise PluginError(self.missing_message("lap simulator", name or "(any)", sorted(simulators)))
         return simulators[name]
 
-    def _missing(self, kind: str, name: str, available: list[str]) -> str:
+    def missing_message(self, kind: str, name: str, available: list[str]) -> str:
         broken = [f"{i.name} ({i.error})" for i in self.infos if i.error]
         message = f"no {kind} '{name}' is installed (available: {', '.join(available) or 'none'})"
         if broken:

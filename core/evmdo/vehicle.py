@@ -33,7 +33,7 @@ def plugin_for_role(role: str, section: Mapping[str, Any], manager: EvmdoPluginM
     if name is None:
         name = role if role in available else role.rsplit("_", 1)[0]
     if name not in available:
-        raise PluginError(manager._missing("subsystem", name, sorted(available)))
+        raise PluginError(manager.missing_message("subsystem", name, sorted(available)))
     return available[name]
 
 
