@@ -43,7 +43,7 @@ def interpolate_map(aero_map: AeroMap, name: str, speed_mps, ride_height_front_m
     """Trilinear interpolation of output ``name`` of ``aero_map``, clamped to the grid."""
     from scipy.interpolate import RegularGridInterpolator
 
-    axes = (np.array(aero_map.speed_mps), np.array(aero_map.ride_height_front_mm), np.array(aero_map.ride_height_rear_mm))
+    axes: tuple[np.ndarray, ...] = (np.array(aero_map.speed_mps), np.array(aero_map.ride_height_front_mm), np.array(aero_map.ride_height_rear_mm))
     interpolator = RegularGridInterpolator(axes, np.array(getattr(aero_map, name)), method="linear")
     points = np.column_stack([np.clip(np.ravel(v), a[0], a[-1]) for v, a in
                               zip((speed_mps, ride_height_front_mm, ride_height_rear_mm), axes)])

@@ -175,6 +175,9 @@ class KrigingPredictor:
             partial = partial[..., None, :] * factor
         shape = tuple(len(axis) for axis in axes)
         correlated = (partial.reshape(-1, len(weight)) @ factors[-1].T).reshape(shape)
-        grids = np.meshgrid(*axes_normalised, indexing="ij")
-        trend = self._trend([np.full(grids[0].shape, v) for v in fixed_normalised] + list(grids))
+        # the trend's terms broadcast (scalars for the fixed inputs, one array axis per grid axis): the
+        # same products in the same order as on full grids, without building them (a constant trend is a scalar)
+        axes_broadcast = [normalised.reshape([-1 if j == k else 1 for j in range(len(axes))])
+                          for k, normalised in enumerate(axes_normalised)]
+        trend = self._trend(list(fixed_normalised) + axes_broadcast)
         return self.y_mean + self.y_std * (trend + correlated)
