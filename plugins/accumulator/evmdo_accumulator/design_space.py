@@ -30,6 +30,7 @@ class DesignSpace:
                                     c["n_modules_width"], c["n_modules_length"])
         self.size = self.cell_index.size
         self._masks: dict[AccumulatorOptions, tuple[np.ndarray, np.ndarray]] = {}
+        self.exhaustive_tables: dict = {}  # the exhaustive solver's target-free tables (see .exhaustive)
 
     def index_of(self, design: dict) -> int:
         """Flat index of a validated design."""
