@@ -7,10 +7,21 @@ fresh interpreter and as a rebuild inside a warm one).
 The matrices are small (600 training points), so multi-threaded OpenBLAS only adds
 synchronisation; on a shared, loaded machine it made every timing several times slower. The
 script therefore runs BLAS single-threaded unless OPENBLAS_NUM_THREADS is already set.
+
+Issue 13 (``--against REV``, default the commit before its aero/accumulator work, 72ab83c; ``--against
+none`` skips it): the same probes run in subprocesses under REV's interpreter (built once by
+``bench_speed.reference_python``) and this tree's, alternating, and print medians and ratios:
+
+- ``map build``: one random design's aero map (surrogate over the grid, then the contract);
+- ``evaluation``: one system evaluation of a study at random points, CPU; and ``rest``, the same minus
+  the gear trains (``GeartrainSubsystem.solve/evaluate/vehicle_contribution``) and the lap simulation
+  (``LapSim.simulate``), which other work owns: what the aero map, the accumulator, the protocol,
+  the ATC loop, the contracts and the scoring cost. Goal: rest <= 0.5 ms.
 """
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 
@@ -19,6 +30,62 @@ import statistics
 import subprocess
 import sys
 import time
+
+MAP_PROBE = """
+import os; os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+import json, random, statistics, sys, time
+from evmdo_aero.aeromap import build_aero_map
+from evmdo_aero.surrogate import AeroSurrogate
+surrogate, rng = AeroSurrogate.load(), random.Random(0)
+designs = [{name: rng.uniform(-4.0, 4.0) for name in ("alpha_f3_deg", "alpha_r2_deg", "alpha_r3_deg")} for _ in range(int(sys.argv[1]))]
+build_aero_map(surrogate, designs[0])
+wall, cpu = [], []
+for design in designs[1:]:
+    w, c = time.perf_counter(), time.process_time()
+    build_aero_map(surrogate, design)
+    wall.append(time.perf_counter() - w); cpu.append(time.process_time() - c)
+print(json.dumps({"wall_ms": 1e3 * statistics.median(wall), "cpu_ms": 1e3 * statistics.median(cpu)}))
+"""
+
+EVALUATION_REST_PROBE = """
+import os; os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+import json, random, statistics, sys, time
+import evmdo_geartrain.subsystem as geartrain, evmdo_lapsim.simulator as lapsim
+from evmdo.plugins import get_plugin_manager
+from evmdo.study.config import load_study
+from evmdo.study.problem import build_problem
+excluded, depth = [0.0], [0]
+def timed(function):
+    def wrapper(*args, **kwargs):  # the outermost call of an excluded method only
+        depth[0] += 1
+        started = time.process_time()
+        try:
+            return function(*args, **kwargs)
+        finally:
+            depth[0] -= 1
+            if depth[0] == 0:
+                excluded[0] += time.process_time() - started
+    return wrapper
+for owner, names in ((geartrain.GeartrainSubsystem, ("solve", "evaluate", "vehicle_contribution")), (lapsim.LapSim, ("simulate",))):
+    for name in names:
+        setattr(owner, name, timed(getattr(owner, name)))
+config, _ = load_study(sys.argv[2])
+coordinator = build_problem(config, get_plugin_manager())
+rng = random.Random(0)
+lower, upper, _ = coordinator.bounds()
+points = [coordinator.decode([rng.uniform(lo, hi) for lo, hi in zip(lower, upper)]) for _ in range(int(sys.argv[1]))]
+coordinator.evaluate(points[0])
+cpu, rest = [], []
+for point in points[1:]:
+    excluded[0] = 0.0
+    c = time.process_time()
+    coordinator.evaluate(point)
+    cpu.append(time.process_time() - c); rest.append(cpu[-1] - excluded[0])
+print(json.dumps({"cpu_ms": 1e3 * statistics.median(cpu), "rest_ms": 1e3 * statistics.median(rest)}))
+"""
+
+STUDIES = ("examples/studies/all_events_battery2.yaml", "examples/studies/vehicle_problem.yaml")
+REST_GOAL_MS = 0.5
 
 FRESH_LOAD = ("import time; t = time.perf_counter(); from evmdo_aero.surrogate import AeroSurrogate; "
               "AeroSurrogate.load(with_smt={with_smt}); print(time.perf_counter() - t)")
@@ -72,7 +139,52 @@ def main(repeats: int = 7) -> dict:
     return result
 
 
+def against(revision: str, repeats: int, calls: int) -> None:
+    """Issue 13's rows: REV's interpreter and this one, alternating, medians of ``repeats`` probes each."""
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from bench_speed import ROOT, probe, reference_python
+
+    old_python, new_python = reference_python(revision), Path(sys.executable)
+    old_tree = old_python.parents[2] / "src"
+    print(f"\nissue 13: this tree against {revision} ({old_python}); medians of {repeats} alternating probes of {calls} "
+          f"calls (random points); load at start {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    print(f"| path | {revision} | now | ratio |\n|---|---|---|---|")
+
+    def row(label: str, now: list[float], then: list[float], goal: str = "") -> None:
+        new, old = statistics.median(now), statistics.median(then)
+        print(f"| {label} | {old:.2f} ms | {new:.2f} ms | {old / new:.1f}x |{goal}")
+
+    now, then = [], []
+    for _ in range(repeats):
+        then.append(probe(old_python, MAP_PROBE, str(calls)))
+        now.append(probe(new_python, MAP_PROBE, str(calls)))
+    row("aero map build (wall)", [r["wall_ms"] for r in now], [r["wall_ms"] for r in then])
+    row("aero map build (CPU)", [r["cpu_ms"] for r in now], [r["cpu_ms"] for r in then])
+    for study in STUDIES:
+        now, then = [], []
+        for _ in range(repeats):
+            then.append(probe(old_python, EVALUATION_REST_PROBE, str(calls), str(old_tree / study), cwd=old_tree))
+            now.append(probe(new_python, EVALUATION_REST_PROBE, str(calls), str(ROOT / study), cwd=ROOT))
+        name = Path(study).stem
+        row(f"{name}: evaluation (CPU)", [r["cpu_ms"] for r in now], [r["cpu_ms"] for r in then])
+        rest = statistics.median(r["rest_ms"] for r in now)
+        row(f"{name}: rest = evaluation - gear trains - lapsim (CPU)", [r["rest_ms"] for r in now],
+            [r["rest_ms"] for r in then], f" goal <= {REST_GOAL_MS} ms: {'met' if rest <= REST_GOAL_MS else 'MISSED'}")
+    print(f"load at end {os.getloadavg()[0]:.1f}")
+
+
 if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--against", default="72ab83c", help="revision to compare with (issue 13), or 'none'")
+    parser.add_argument("--repeats", type=int, default=3, help="probe pairs per row")
+    parser.add_argument("--calls", type=int, default=60, help="maps or evaluations per probe")
+    parser.add_argument("--only-against", action="store_true", help="skip the load/predict/map timings above")
+    arguments = parser.parse_args()
+    if arguments.only_against:
+        against(arguments.against, arguments.repeats, arguments.calls)
+        raise SystemExit(0)
     outcome = main()
     print(f"load (fresh interpreter, numpy rebuild):        {outcome['load_fresh_interpreter_s']:.3f} s   target <= 2 s")
     print(f"load (fresh interpreter, smt KRG rebuild):      {outcome['load_fresh_with_smt_s']:.3f} s")
@@ -86,3 +198,5 @@ if __name__ == "__main__":
     for name in outcome["holdout_rmse_percent_of_range"]:
         print(f"hold-out {name:24s} rms {outcome['holdout_rmse_percent_of_range'][name]:.3f} %  "
               f"max {outcome['holdout_max_percent_of_range'][name]:.3f} % of range  target <= 1 %")
+    if arguments.against != "none":
+        against(arguments.against, arguments.repeats, arguments.calls)
