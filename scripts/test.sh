@@ -8,4 +8,6 @@ for plugin in aero accumulator geartrain lapsim cooling; do
   .venv/bin/python -c "import evmdo_${plugin}.plugin" || { echo "plugin ${plugin} does not import"; exit 1; }
 done
 .venv/bin/evmdo plugins
-exec .venv/bin/python -m pytest -q "$@"
+# One pytest worker per core, whole files per worker: the module-scoped fixtures (recorded studies)
+# then run once. `bash scripts/test.sh -n 0` runs in one process.
+exec .venv/bin/python -m pytest -q -n auto --dist loadfile "$@"
