@@ -3,6 +3,12 @@
 The address is checked before anything connects; a scheduler that does not answer within the
 study's ``scheduler_timeout_s`` is one error line; a scheduler lost during the study stops it
 with everything finished recorded, so ``--resume`` continues once the cluster is back.
+
+Like the local pool, a map sends a chunk of items per task (the block split evenly across the
+cluster's threads): a task's scheduling costs more than a fast evaluation. A task answers each
+item's exception as that item's failure; a task that fails as a whole (its worker died) or
+outlives its chunk's timeout is split, and its items run again one per task, so only the item
+that crashes or hangs is recorded as failed.
 """
 
 from __future__ import annotations
@@ -18,7 +24,7 @@ from urllib.parse import urlsplit
 
 from ..errors import InputError, RunError
 from ..lifeline import describe_exception
-from .parallel import Failure, OnDone
+from .parallel import Failure, OnDone, chunk_sizes
 
 SCHEMES = ("tcp", "tls", "ws", "wss", "ucx", "inproc")
 
@@ -54,19 +60,27 @@ def probe(address: str, timeout_s: float) -> None:
         raise RunError(f"--scheduler {address}: no Dask scheduler there ({reason}); start one or check the address") from None
 
 
-def _call_with(function: Callable, item):
-    return function(item)
+def _call_each(function: Callable, items: list) -> list:
+    """Evaluate a chunk on a Dask worker: (True, result) or (False, why) per item."""
+    replies = []
+    for item in items:
+        try:
+            replies.append((True, function(item)))
+        except Exception as error:  # that item's failure; the chunk goes on
+            replies.append((False, describe_exception(error)))
+    return replies
 
 
 class DaskExecutor:
-    """At most one item per worker thread in flight, so the per-item timeout measures run time."""
+    """At most one chunk per worker thread in flight, so the timeout (per item, times the chunk's items) measures run time."""
 
     def __init__(self, function: Callable, scheduler: str, timeout_s: float | None = None,
-                 scheduler_timeout_s: float = 30.0):
+                 scheduler_timeout_s: float = 30.0, max_chunk: int | None = None):
         from distributed import Client
 
         self.address = check_address(scheduler)
         self.timeout_s, self.scheduler_timeout_s = timeout_s, scheduler_timeout_s
+        self.max_chunk = max_chunk
         if not os.environ.get("EVMDO_DEBUG"):  # its reconnection tracebacks are not the user's business
             for name in [n for n in logging.root.manager.loggerDict if n.startswith("distributed")]:
                 logging.getLogger(name).setLevel(logging.CRITICAL + 1)
@@ -86,51 +100,69 @@ class DaskExecutor:
         return RunError(f"lost the Dask scheduler at {self.address} (no answer for {self.scheduler_timeout_s:g} s); "
                         "the finished evaluations are recorded: resume with --resume")
 
-    def _submit(self, items: Sequence, index: int, done: queue.Queue):
-        future = self._client.submit(_call_with, self._function, items[index], pure=False)
-        future.add_done_callback(lambda _, index=index: done.put(index))
+    def _submit(self, items: Sequence, chunk: tuple[int, ...], done: queue.Queue):
+        future = self._client.submit(_call_each, self._function, [items[i] for i in chunk], pure=False)
+        future.add_done_callback(lambda _, chunk=chunk: done.put(chunk))
         return future
+
+    def _chunks(self, fresh: list[int], alone: list[tuple[int, ...]], free: int) -> list[tuple[int, ...]]:
+        """Up to ``free`` chunks: first those to run as they are (``alone``), then ``fresh`` split evenly."""
+        chunks = alone[:free]
+        del alone[:free]
+        start = 0
+        for size in chunk_sizes(len(fresh), self.workers)[:free - len(chunks)]:
+            size = min(size, self.max_chunk or size)
+            chunks.append(tuple(fresh[start:start + size]))
+            start += size
+        del fresh[:start]
+        return chunks
 
     def map(self, items: Sequence, on_done: OnDone | None = None) -> list:
         results: list = [None] * len(items)
-        waiting = list(range(len(items)))[::-1]
-        running: dict[int, tuple[Any, float]] = {}  # a Dask future and when it was submitted
+        fresh = list(range(len(items)))
+        alone: list[tuple[int, ...]] = []  # chunks to run as they are: a cancelled one, or a failed chunk's items one by one
+        running: dict[tuple[int, ...], tuple[Any, float]] = {}  # a chunk's Dask future and when it was submitted
         done: queue.Queue = queue.Queue()
-        while waiting or running:
-            while waiting and len(running) < self.workers:
-                index = waiting.pop()
-                running[index] = (self._submit(items, index, done), time.monotonic())
-            try:
-                index = done.get(timeout=0.25)
-            except queue.Empty:
-                self._expire(running, results, on_done)
-                continue
-            if index not in running:
-                continue
-            future, _ = running.pop(index)
-            if future.status == "finished":
-                result = future.result()
-            elif future.status == "cancelled":  # the scheduler went away, or restarted
-                self._wait_for_scheduler()
-                waiting.append(index)
-                continue
-            else:
-                result = Failure(describe_exception(future.exception()))
+
+        def finish(index: int, result) -> None:
             results[index] = result
             if on_done is not None:
                 on_done(index, result)
+
+        while fresh or alone or running:
+            for chunk in self._chunks(fresh, alone, self.workers - len(running)):
+                running[chunk] = (self._submit(items, chunk, done), time.monotonic())
+            try:
+                chunk = done.get(timeout=0.25)
+            except queue.Empty:
+                self._expire(running, alone, finish)
+                continue
+            if chunk not in running:
+                continue
+            future, _ = running.pop(chunk)
+            if future.status == "finished":
+                for index, (ok, payload) in zip(chunk, future.result()):
+                    finish(index, payload if ok else Failure(payload))
+            elif future.status == "cancelled":  # the scheduler went away, or restarted
+                self._wait_for_scheduler()
+                alone.insert(0, chunk)
+            elif len(chunk) > 1:  # the task failed as a whole (its worker died): its items again, one per task
+                alone[:0] = [(i,) for i in chunk]
+            else:
+                finish(chunk[0], Failure(describe_exception(future.exception())))
         return results
 
-    def _expire(self, running: dict, results: list, on_done: OnDone | None) -> None:
+    def _expire(self, running: dict, alone: list, finish: Callable) -> None:
         if self._client.status != "running":
             self._wait_for_scheduler()
-        for index, (future, started) in list(running.items()):
-            if self.timeout_s is not None and time.monotonic() - started > self.timeout_s:
-                running.pop(index)
+        for chunk, (future, started) in list(running.items()):
+            if self.timeout_s is not None and time.monotonic() - started > self.timeout_s * len(chunk):
+                running.pop(chunk)
                 future.cancel()
-                results[index] = Failure(f"timed out after {self.timeout_s:g} s on the Dask cluster")
-                if on_done is not None:
-                    on_done(index, results[index])
+                if len(chunk) > 1:  # which item hangs: each again, alone
+                    alone[:0] = [(i,) for i in chunk]
+                else:
+                    finish(chunk[0], Failure(f"timed out after {self.timeout_s:g} s on the Dask cluster"))
 
     def _wait_for_scheduler(self) -> None:
         deadline = time.monotonic() + self.scheduler_timeout_s

@@ -10,6 +10,7 @@ larger budget or on another machine.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 from collections.abc import Mapping
@@ -48,9 +49,15 @@ def problem_parts(config: StudyConfig, fixed: Mapping[str, Any] | None = None) -
     return parts
 
 
+@functools.cache
+def _packages_distributions() -> Mapping[str, list[str]]:
+    """Top-level package -> distributions: a scan of every installed distribution (0.3 s), once per process."""
+    return metadata.packages_distributions()
+
+
 def _distribution_version(obj: object) -> str:
     top = type(obj).__module__.split(".")[0]
-    for name in metadata.packages_distributions().get(top, []):
+    for name in _packages_distributions().get(top, []):
         try:
             return f"{name} {metadata.version(name)}"
         except metadata.PackageNotFoundError:

@@ -3,7 +3,7 @@
 The coordinator's search (:func:`evmdo.atc.system_search.search`) asks the journal about every
 point of a block before it evaluates the new ones. The journal answers recorded points from
 the run, the probed start point from memory, and a point that was in flight when two runs
-died as failed; it marks the others in flight and evaluates them through the executor,
+died as failed; it marks the others in flight (the block in one write) and evaluates them through the executor,
 recording each as soon as it finishes, so a kill or Ctrl-C in the middle of a block loses
 only what was still running.
 """
@@ -32,6 +32,7 @@ class RunJournal:
         self.replayed = 0
         self.best_score = -math.inf
         self._recorded = recorder.recorded()
+        self._inflight = recorder.inflight()  # what earlier runs had in flight; this run marks a block at once
         self._pending: list[list[float]] = []  # the block's new points, in the order the search will evaluate them
 
     def _finish(self, point: Sequence[float], evaluation: SystemEvaluation) -> None:
@@ -54,7 +55,7 @@ class RunJournal:
             evaluation = self.probes.pop(key)
             self._finish(point, evaluation)
             return True, self.coordinator.blackbox_result(evaluation)
-        [runs] = self.recorder.start([list(point)])
+        runs = self._inflight.get(key, 0)
         if runs >= POISON_RUNS:  # it was being evaluated each time a run died: never again
             self._finish(point, failed_evaluation(self.coordinator, point, f"in flight when {runs} runs died; not retried"))
             return True, None
@@ -66,6 +67,7 @@ class RunJournal:
         points, self._pending = self._pending[:len(xs)], self._pending[len(xs):]
         if len(points) != len(xs):
             raise RuntimeError(f"the search evaluates {len(xs)} points but asked about {len(points)} new ones")
+        self.recorder.start(points)  # in flight, in one write, before any of them runs
         results: list = [None] * len(xs)
 
         def on_done(index: int, outcome) -> None:

@@ -4,6 +4,12 @@ Every evaluation runs outside the main process, one worker process even for one 
 design that crashes its model (a segfault, ``os._exit``, a hang) costs that evaluation only:
 the worker is replaced, the evaluation is answered with a :class:`Failure` saying why, and
 the study goes on. The main process keeps NOMAD's conversation and the recorder.
+
+A map hands each idle worker a chunk of the items in one message (a block of NOMAD points split
+evenly across the workers): at a few milliseconds per evaluation the round trips, not the
+model, would otherwise set the pace. The worker answers item by item, so each result is
+recorded as soon as it exists and a crash or hang costs only the item that was running; the
+chunk's items it had not started go back to the queue, to a fresh worker.
 """
 
 from __future__ import annotations
@@ -48,30 +54,37 @@ def _worker(connection, parent_pid: int, function: Callable, inherited: list) ->
     os._exit(0)  # skip the parent's exit handlers, copied by the fork
 
 
+NOT_STARTED = None
+"""A reply's status for a chunk item the worker did not start (it was asked to stop): the item goes back to the queue."""
+
+
 def _serve(connection, function: Callable) -> None:
-    while True:
+    stop = False
+    while not stop:
         try:
             message = connection.recv()
         except (EOFError, OSError):
             break
         if message is None or stopping():
             break
-        index, item = message
-        try:
-            reply = (index, True, function(item))
-        except KeyboardInterrupt:  # SIGTERM (see evmdo.lifeline.quiet_child): answer, then stop
-            reply = (index, False, "evaluation process stopped by SIGTERM")
-            message = None
-        except BaseException as error:  # anything a model raises is that item's failure
-            reply = (index, False, describe_exception(error))
-        try:
-            connection.send(reply)
-        except (EOFError, OSError):  # the parent is gone or stopped listening
-            break
-        except Exception as error:  # e.g. a result that does not pickle
-            connection.send((index, False, f"result could not be returned: {describe_exception(error)}"))
-        if message is None or stopping():
-            break
+        for position, (index, item) in enumerate(message):  # a chunk: answered item by item
+            if stop or stopping():  # asked to stop: the rest of the chunk goes back to the parent's queue
+                for later, _ in message[position:]:
+                    connection.send((later, NOT_STARTED, "not started"))
+                return
+            try:
+                reply = (index, True, function(item))
+            except KeyboardInterrupt:  # SIGTERM (see evmdo.lifeline.quiet_child): answer, then stop
+                reply, stop = (index, False, "evaluation process stopped by SIGTERM"), True
+            except BaseException as error:  # anything a model raises is that item's failure
+                reply = (index, False, describe_exception(error))
+            try:
+                connection.send(reply)
+            except (EOFError, OSError):  # the parent is gone or stopped listening
+                return
+            except Exception as error:  # e.g. a result that does not pickle
+                connection.send((index, False, f"result could not be returned: {describe_exception(error)}"))
+        stop = stop or stopping()
 
 
 class _Worker:
@@ -81,7 +94,7 @@ class _Worker:
         self.process = context.Process(target=_worker, args=(child, os.getpid(), function, inherited), daemon=False)
         self.process.start()
         child.close()
-        self.index: int | None = None
+        self.outstanding: deque[int] = deque()  # the chunk's items not answered yet; the first one is running
         self.deadline = 0.0
 
     def stop(self, grace_s: float = 0.0) -> None:
@@ -96,17 +109,27 @@ class _Worker:
         self.connection.close()
 
 
+def chunk_sizes(items: int, workers: int) -> list[int]:
+    """``items`` split as evenly as possible over at most ``workers`` chunks, larger chunks first."""
+    count = max(1, min(items, workers))
+    return [items // count + (1 if k < items % count else 0) for k in range(count)] if items else []
+
+
 class IsolatedPool:
-    """Forked workers that inherit ``function`` (no pickling of models), one item each at a time.
+    """Forked workers that inherit ``function`` (no pickling of models), one chunk of items each at a time.
 
     An item still running after ``timeout_s`` is stopped (its worker killed and replaced) and
-    answered with a :class:`Failure`, as is an item whose worker dies.
+    answered with a :class:`Failure`, as is an item whose worker dies; the rest of its chunk is
+    evaluated by a fresh worker. ``max_chunk`` caps the items per message (1 for long items,
+    such as a sweep's member studies, so that an idle worker always takes the next one).
     """
 
-    def __init__(self, function: Callable, workers: int, timeout_s: float | None = None, stop_grace_s: float = 0.0):
+    def __init__(self, function: Callable, workers: int, timeout_s: float | None = None, stop_grace_s: float = 0.0,
+                 max_chunk: int | None = None):
         self.workers = workers
         self.timeout_s = timeout_s
         self.stop_grace_s = stop_grace_s
+        self.max_chunk = max_chunk
         self._function = function
         self._context = multiprocessing.get_context("fork")
         self._pool: list[_Worker] = []
@@ -119,18 +142,25 @@ class IsolatedPool:
         fresh = self._pool[self._pool.index(worker)] = _Worker(self._context, self._function, others)
         return fresh
 
-    def _dispatch(self, worker: _Worker, index: int, item) -> _Worker:
-        """Send ``item`` to ``worker``; one that died while idle is replaced first."""
+    def _dispatch(self, worker: _Worker, chunk: list[int], items: Sequence) -> _Worker:
+        """Send the items of ``chunk`` to ``worker`` in one message; one that died while idle is replaced first."""
+        message = [(index, items[index]) for index in chunk]
         for attempt in range(2):
             try:
-                worker.connection.send((index, item))
+                worker.connection.send(message)
                 break
             except OSError:
                 if attempt:
                     raise
                 worker = self._replace(worker)
-        worker.index, worker.deadline = index, time.monotonic() + (self.timeout_s or float("inf"))
+        worker.outstanding = deque(chunk)
+        worker.deadline = time.monotonic() + (self.timeout_s or float("inf"))
         return worker
+
+    def _chunks(self, queue: deque, idle: int) -> list[list[int]]:
+        """The next chunk for each of ``idle`` workers: the queue split evenly across every worker."""
+        sizes = chunk_sizes(len(queue), len(self._pool))[:idle]
+        return [[queue.popleft() for _ in range(min(size, self.max_chunk or size))] for size in sizes]
 
     def map(self, items: Sequence, on_done: OnDone | None = None) -> list:
         results: list = [None] * len(items)
@@ -142,11 +172,19 @@ class IsolatedPool:
             if on_done is not None:
                 on_done(index, result)
 
+        def lose(worker: _Worker, reason: str) -> None:
+            """The worker's running item failed; the items it had not started go back to the queue."""
+            busy.remove(worker)
+            lost = worker.outstanding.popleft()
+            queue.extendleft(reversed(worker.outstanding))
+            self._replace(worker)
+            finish(lost, Failure(reason))
+
         while queue or busy:
-            for worker in list(self._pool):
-                if worker not in busy and queue:
-                    index = queue.popleft()
-                    busy.append(self._dispatch(worker, index, items[index]))
+            idle = [w for w in self._pool if w not in busy]
+            if queue and idle:
+                for worker, chunk in zip(idle, self._chunks(queue, len(idle))):
+                    busy.append(self._dispatch(worker, chunk, items))
             soonest = min(w.deadline for w in busy)
             timeout = None if soonest == float("inf") else max(0.0, soonest - time.monotonic())
             ready = wait([w.connection for w in busy], timeout=timeout)
@@ -156,21 +194,19 @@ class IsolatedPool:
                         index, ok, payload = worker.connection.recv()
                     except (EOFError, OSError):  # the worker died mid-item
                         worker.process.join(timeout=5)
-                        reason = f"evaluation process {exit_reason(worker.process.exitcode)}"
-                        busy.remove(worker)
-                        lost = worker.index
-                        assert lost is not None  # a busy worker holds its item
-                        self._replace(worker)
-                        finish(lost, Failure(reason))
+                        lose(worker, f"evaluation process {exit_reason(worker.process.exitcode)}")
                         continue
-                    busy.remove(worker)
-                    finish(index, payload if ok else Failure(payload))
+                    worker.outstanding.remove(index)
+                    if ok is NOT_STARTED:
+                        queue.appendleft(index)
+                    else:
+                        finish(index, payload if ok else Failure(payload))
+                    if worker.outstanding:  # the next item of its chunk starts now
+                        worker.deadline = time.monotonic() + (self.timeout_s or float("inf"))
+                    else:
+                        busy.remove(worker)
                 elif time.monotonic() >= worker.deadline:
-                    busy.remove(worker)
-                    lost = worker.index
-                    assert lost is not None  # a busy worker holds its item
-                    self._replace(worker)
-                    finish(lost, Failure(f"timed out after {self.timeout_s:g} s (evaluation process stopped)"))
+                    lose(worker, f"timed out after {self.timeout_s:g} s (evaluation process stopped)")
         return results
 
     def close(self) -> None:
@@ -184,9 +220,12 @@ class IsolatedPool:
 
 
 def make_executor(function: Callable, workers: int = 1, scheduler: str | None = None, *,
-                  timeout_s: float | None = None, scheduler_timeout_s: float = 30.0, stop_grace_s: float = 0.0):
-    """A Dask executor for ``scheduler``, else a pool of ``workers`` isolated local processes."""
+                  timeout_s: float | None = None, scheduler_timeout_s: float = 30.0, stop_grace_s: float = 0.0,
+                  max_chunk: int | None = None):
+    """A Dask executor for ``scheduler``, else a pool of ``workers`` isolated local processes;
+    ``max_chunk`` caps the items one worker (a Dask task) is given at once."""
     if scheduler:
         from .dask_executor import DaskExecutor
-        return DaskExecutor(function, scheduler, timeout_s=timeout_s, scheduler_timeout_s=scheduler_timeout_s)
-    return IsolatedPool(function, workers, timeout_s=timeout_s, stop_grace_s=stop_grace_s)
+        return DaskExecutor(function, scheduler, timeout_s=timeout_s, scheduler_timeout_s=scheduler_timeout_s,
+                            max_chunk=max_chunk)
+    return IsolatedPool(function, workers, timeout_s=timeout_s, stop_grace_s=stop_grace_s, max_chunk=max_chunk)

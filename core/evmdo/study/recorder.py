@@ -175,6 +175,10 @@ class Recorder:
                     many=True)
         return [previous.get(k, 0) for k in keys]
 
+    def inflight(self) -> dict[str, int]:
+        """point key -> how many runs had the point in flight when they died (or stopped)."""
+        return dict(self._db.execute("SELECT point, runs FROM inflight").fetchall())
+
     def recorded(self) -> dict[str, tuple[float | list[float] | None, list[float], str | None]]:
         """point key -> (objective, or the objectives of a Pareto study; constraints; error) of every
         recorded evaluation."""

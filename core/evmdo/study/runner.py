@@ -41,6 +41,13 @@ __all__ = ["StudyOutcome", "run_single", "run_study", "vehicle_summary"]
 PARETO_SAMPLES_PER_VARIABLE = 10
 
 
+#: NOMAD 4.6 sorts every block's candidates by a quadratic model of its cache (EVAL_QUEUE_SORT
+#: QUADRATIC_MODEL): it copies every cached point at each sort, so its cost grows with the run
+#: (measured: 8.3 s of NOMAD CPU over 2 000 points of a free blackbox, ~40 ms per block at the
+#: end). Sorting by the direction of the last success costs 1.1 s over the same run.
+SYSTEM_SEARCH_PARAMETERS = ("EVAL_QUEUE_SORT DIR_LAST_SUCCESS",)
+
+
 def _workers(requested: int | None, config: StudyConfig) -> int:
     """--workers, else the study's setting, else one worker per CPU core (never changes the result)."""
     return requested or config.workers or os.cpu_count() or 1
@@ -170,7 +177,7 @@ def _search_parameters(config: StudyConfig) -> list[str]:
     if config.pareto:  # DMulti-MADS refuses MEGA_SEARCH_POLL
         return [f"LH_SEARCH {PARETO_SAMPLES_PER_VARIABLE * len(config.free_variables)} 0"]
     # search and poll points in one block keep every worker busy
-    return ["MEGA_SEARCH_POLL yes"] if config.block_size > 1 else []
+    return [*SYSTEM_SEARCH_PARAMETERS, *(["MEGA_SEARCH_POLL yes"] if config.block_size > 1 else [])]
 
 
 def run_study(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager, run_dir: Path, *,

@@ -17,6 +17,7 @@ from ..errors import InputError, Interrupted
 from ..plugins import EvmdoPluginManager
 from ..runs.layout import evmdo_artefacts, remove_run
 from .config import StudyConfig
+from .fingerprint import plugin_versions
 from .parallel import Failure, make_executor
 from .problem import build_problem
 from .recorder import Recorder
@@ -55,8 +56,10 @@ def run_sweep(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMana
             raise InputError(f"sweep design '{label}': {error}", source=source) from None
     jobs = [(member_config.model_copy(update={"name": f"{config.name}-{label}"}), baseline_path, run_dir / label,
              resume, force, {sweep.role: design}, source, overwrite, overrides) for label, design in zip(labels, sweep.designs)]
+    plugin_versions(member_config, manager)  # its scan of the installed distributions, once for every forked member
     executor = make_executor(functools.partial(_member, manager), workers, scheduler, timeout_s=None,
-                             scheduler_timeout_s=config.scheduler_timeout_s, stop_grace_s=MEMBER_STOP_GRACE_S)
+                             scheduler_timeout_s=config.scheduler_timeout_s, stop_grace_s=MEMBER_STOP_GRACE_S,
+                             max_chunk=1)  # a member is long: an idle worker takes the next one
     if overwrite and recorded:
         remove_run(run_dir)  # every design is valid: the old sweep goes (evmdo's files only)
     try:
