@@ -13,10 +13,11 @@ the ratio is what to read). Rows:
 - ``study``: ``evmdo study examples/studies/all_events_battery2.yaml --workers 2 --report`` wall time
   (what ``bash scripts/main.sh`` runs after its install);
 - ``sweep``: the relaxed sweep (``all_events_relaxed.yaml``, 50 members x 400 evaluations, 2 workers),
-  REDUCED to its first ``--sweep-members`` members and extrapolated per member to the 50 (printed so);
+  REDUCED to its first ``--sweep-members`` and half as many members, extrapolated per member beyond
+  the sweep's fixed cost to the 50 (printed so);
 - ``chapter5``: ``examples/reproduce_chapter5.py --skip-relaxed`` at ``--chapter5-budget-scale`` of the
-  budgets, extrapolated per evaluation to the full budgets, plus the sweep row's 50-member estimate
-  (printed so);
+  budgets and at the 20-evaluation floor, extrapolated per evaluation beyond the per-study cost to the
+  full budgets, plus the sweep row's 50-member estimate (printed so);
 - ``tests``: ``python -m pytest -q`` in each tree (``bash scripts/test.sh`` minus its install; the
   reference venv gets its ``[test]`` extra once).
 
@@ -31,6 +32,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import statistics
 import subprocess
 import sys
@@ -134,16 +136,27 @@ def reduced_sweep(tree: Path, members: int) -> str:
 
 
 def sweep_seconds(python: Path, tree: Path, members: int) -> float:
-    """Wall time of the reduced sweep on 2 workers, extrapolated per member to the whole sweep."""
-    study = reduced_sweep(tree, members)
-    try:
-        return study_seconds(python, tree, 2, study) * SWEEP_MEMBERS / members
-    finally:
-        (tree / study).unlink()
+    """The whole sweep's wall time on 2 workers, from reduced sweeps of ``members // 2`` and ``members`` members.
+
+    A sweep's fixed cost (process start-up, imports, plugin discovery) is paid once, not per
+    member: the time per member is the difference of the two reduced sweeps, and the whole
+    sweep the larger one plus the members it lacks at that rate. (Scaling the reduced sweep's
+    whole time per member, as this row did before, counted the fixed cost 50 / members times.)
+    """
+    smaller = max(1, members // 2)
+    times = {}
+    for count in (smaller, members):
+        study = reduced_sweep(tree, count)
+        try:
+            times[count] = study_seconds(python, tree, 2, study)
+        finally:
+            (tree / study).unlink()
+    per_member = max(0.0, times[members] - times[smaller]) / (members - smaller)
+    return times[members] + per_member * (SWEEP_MEMBERS - members)
 
 
-def chapter5_seconds(python: Path, tree: Path, scale: float) -> float:
-    """``reproduce_chapter5.py --skip-relaxed`` at ``scale`` of the budgets, extrapolated to the full budgets."""
+def _chapter5_run(python: Path, tree: Path, scale: float) -> tuple[float, int]:
+    """Wall time and evaluations of ``reproduce_chapter5.py --skip-relaxed`` at ``scale`` of the budgets."""
     with tempfile.TemporaryDirectory() as runs:
         started = time.perf_counter()
         done = subprocess.run([str(python), "examples/reproduce_chapter5.py", "--runs", runs, "--budget-scale", str(scale),
@@ -151,7 +164,30 @@ def chapter5_seconds(python: Path, tree: Path, scale: float) -> float:
         elapsed = time.perf_counter() - started
     if done.returncode:
         raise SystemExit(f"chapter 5 failed under {python}:\n{done.stderr[-2000:]}")
-    return elapsed / scale
+    evaluations = sum(int(m) for m in re.findall(r"<!-- .*?: (\d+) evaluations", done.stdout))
+    return elapsed, evaluations
+
+
+def chapter5_budget(tree: Path) -> int:
+    """Evaluations of every chapter-5 study (not the relaxed sweep) at its full budget."""
+    from evmdo.study.config import load_study
+
+    names = [f"{event}_battery{b}" for event in ("acceleration", "skidpad", "autocross", "endurance", "efficiency",
+                                                "all_events") for b in (1, 2)]
+    return sum(load_study(tree / "examples" / "studies" / f"{name}.yaml")[0].budget for name in names)
+
+
+def chapter5_seconds(python: Path, tree: Path, scale: float) -> float:
+    """``reproduce_chapter5.py --skip-relaxed`` at full budgets, from runs at ``scale`` and at the 20-evaluation minimum.
+
+    Time = per-study fixed cost (baseline, problem, report) + evaluations x cost per evaluation:
+    the two runs give both, and the full budgets' evaluations give the estimate. (Dividing the
+    scaled run's whole time by ``scale``, as this row did before, multiplied the fixed costs too.)
+    """
+    floor_time, floor_evaluations = _chapter5_run(python, tree, 0.0)
+    scaled_time, scaled_evaluations = _chapter5_run(python, tree, scale)
+    per_evaluation = max(0.0, scaled_time - floor_time) / max(1, scaled_evaluations - floor_evaluations)
+    return floor_time + per_evaluation * (chapter5_budget(ROOT) - floor_evaluations)  # the same budgets for both trees
 
 
 def tests_seconds(python: Path, tree: Path) -> float:
@@ -219,14 +255,15 @@ def main() -> None:
         row("study", now, then)
     if "sweep" in rows:  # long: one pair
         then, now = [1e3 * sweep_seconds(old_python, old_tree, args.sweep_members)], [1e3 * sweep_seconds(new_python, ROOT, args.sweep_members)]
-        row("sweep", now, then, f" (first {args.sweep_members} of {SWEEP_MEMBERS} members, extrapolated per member)")
+        row("sweep", now, then, f" (first {args.sweep_members // 2} and {args.sweep_members} of {SWEEP_MEMBERS} members, "
+            "extrapolated per member beyond the fixed cost)")
         sweep_estimate = (then[0], now[0])
     if "chapter5" in rows:
         scale = args.chapter5_budget_scale
         then, now = [1e3 * chapter5_seconds(old_python, old_tree, scale)], [1e3 * chapter5_seconds(new_python, ROOT, scale)]
         if "sweep" in rows:
             then, now = [then[0] + sweep_estimate[0]], [now[0] + sweep_estimate[1]]
-        row("chapter5", now, then, f" (budgets x {scale:g}, extrapolated per evaluation"
+        row("chapter5", now, then, f" (budgets x {scale:g} and x 0, extrapolated per evaluation beyond the per-study cost"
             + ("; + the sweep row's estimate)" if "sweep" in rows else "; relaxed sweep NOT included: add the sweep row)"))
     if "tests" in rows:
         then, now = [1e3 * tests_seconds(old_python, old_tree)], [1e3 * tests_seconds(new_python, ROOT)]

@@ -17,6 +17,17 @@ import pytest
 from evmdo.study.parallel import Failure, IsolatedPool, chunk_sizes
 
 
+def test_a_pool_hands_out_a_share_of_what_is_left():
+    """Guided self-scheduling: few round trips for a long map, item by item at its end (a block of four)."""
+    pool = IsolatedPool(len, 2)
+    try:
+        assert pool._chunks(deque(range(40)), 2) == [list(range(10)), list(range(10, 18))]
+        assert pool._chunks(deque(range(4)), 2) == [[0], [1]]
+        assert pool._chunks(deque(range(1)), 2) == [[0]]
+    finally:
+        pool.close()
+
+
 def test_chunk_sizes_split_evenly_larger_first():
     assert chunk_sizes(4, 2) == [2, 2]
     assert chunk_sizes(5, 2) == [3, 2]
@@ -68,17 +79,19 @@ def test_results_come_back_in_item_order_and_each_item_runs_once(tmp_path, worke
     ("fail", "ValueError: item 5 fails at"),
 ])
 def test_a_failure_inside_a_chunk_costs_only_that_item(tmp_path, fault, reason):
-    """Two workers, eight items: item 5 sits inside the second worker's chunk (items 4-7)."""
+    """Two workers, sixteen items: item 5 sits inside the second worker's first chunk (items 4-6)."""
     function = Faulty(tmp_path / "calls.log", **{fault: [5]})
     pool = IsolatedPool(function, 2, timeout_s=1.0)
     try:
-        results = pool.map(list(range(8)))
-        after = pool.map([8, 9])  # a replaced worker serves the next map
+        chunks = pool._chunks(deque(range(16)), 2)
+        results = pool.map(list(range(16)))
+        after = pool.map([16, 17])  # a replaced worker serves the next map
     finally:
         pool.close()
     assert isinstance(results[5], Failure) and results[5].reason.startswith(reason), results[5]
-    assert [r for i, r in enumerate(results) if i != 5] == [0, 2, 4, 6, 8, 12, 14] and after == [16, 18]
-    assert sorted(function.calls()) == list(range(10))  # the chunk's later items ran once, on a fresh worker
+    assert chunks == [[0, 1, 2, 3], [4, 5, 6]]
+    assert [r for i, r in enumerate(results) if i != 5] == [2 * i for i in range(16) if i != 5] and after == [32, 34]
+    assert sorted(function.calls()) == list(range(18))  # the chunk's later items ran once, on a fresh worker
 
 
 def test_max_chunk_one_hands_items_out_one_at_a_time(tmp_path):

@@ -10,3 +10,7 @@ subsystems:
 # A frozen accumulator ignores its targets: hold them (and P_limit where endurance is not scored).
 fix: {energy_target_Wh: 6394, min_charge_power_W: 31968}
 budget: 1500
+# The main job (scripts/main.sh) runs 1 200-1 500 evaluations of a fast model: NOMAD's default
+# ordering of candidates by a quadratic model of its whole cache would cost more per point than
+# an evaluation by the end of the run (see candidate_order in the README).
+candidate_order: last_success

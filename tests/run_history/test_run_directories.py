@@ -98,6 +98,12 @@ def test_an_explicit_run_dir_refuses_a_recorded_run_and_overwrite_replaces_it(to
     assert (toy_folder / "mine" / "notes.txt").read_text() == "the team's own notes"
 
 
+def test_overwrite_of_a_run_dir_that_does_not_exist_yet_just_runs(toy_folder, toy):
+    code, out, err = toy(*STUDY, "--run-dir", "new", "--overwrite", "--budget", "5")
+    assert code == 0, err  # was: "file not found", after the start point was evaluated
+    assert json.loads(out)["evaluations"] == 5 and (toy_folder / "new" / "run.sqlite").is_file()
+
+
 def test_overwrite_refuses_what_is_not_an_evmdo_run(toy_folder, toy):
     (toy_folder / "other").mkdir()
     (toy_folder / "other" / "run.sqlite").write_bytes(b"someone else's database" * 50)

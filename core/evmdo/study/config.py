@@ -138,6 +138,11 @@ class StudyConfig(Contract):
                                             "changes the result.")
     block_size: int = Field(DEFAULT_BLOCK_SIZE, ge=1, le=256,
                             description="Points NOMAD proposes at once (evaluated in parallel); part of the result, unlike the number of workers.")
+    candidate_order: Literal["model", "last_success"] = Field(
+        "model", description="How NOMAD orders a block's candidates: 'model' (a quadratic model of every cached point; "
+                             "better early in a run, but it costs more per point the longer the run, about 4-7 ms past 1 000 "
+                             "points) or 'last_success' (the direction of the last success, under 1 ms per point: for long "
+                             "studies of a fast model); part of the result, like block_size.")
     evaluation_timeout_s: float = Field(600.0, gt=0,
                                         description="An evaluation still running after this many seconds is stopped and recorded as failed.")
     scheduler_timeout_s: float = Field(30.0, gt=0,

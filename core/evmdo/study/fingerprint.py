@@ -21,7 +21,7 @@ from typing import Any
 from ..plugins import EvmdoPluginManager
 from .config import StudyConfig
 
-RUN_CONTROL = {"name", "description", "budget", "workers", "block_size", "evaluation_timeout_s",
+RUN_CONTROL = {"name", "description", "budget", "workers", "block_size", "candidate_order", "evaluation_timeout_s",
                "scheduler_timeout_s", "thesis_reference", "reference", "sweep", "baseline"}
 
 

@@ -5,9 +5,9 @@ design that crashes its model (a segfault, ``os._exit``, a hang) costs that eval
 the worker is replaced, the evaluation is answered with a :class:`Failure` saying why, and
 the study goes on. The main process keeps NOMAD's conversation and the recorder.
 
-A map hands each idle worker a chunk of the items in one message (a block of NOMAD points split
-evenly across the workers): at a few milliseconds per evaluation the round trips, not the
-model, would otherwise set the pace. The worker answers item by item, so each result is
+A map hands each idle worker a chunk of the items in one message (guided self-scheduling: a
+share of what is left, so a long map takes few round trips and its end still balances item by
+item). The worker answers item by item, so each result is
 recorded as soon as it exists and a crash or hang costs only the item that was running; the
 chunk's items it had not started go back to the queue, to a fresh worker.
 """
@@ -158,9 +158,20 @@ class IsolatedPool:
         return worker
 
     def _chunks(self, queue: deque, idle: int) -> list[list[int]]:
-        """The next chunk for each of ``idle`` workers: the queue split evenly across every worker."""
-        sizes = chunk_sizes(len(queue), len(self._pool))[:idle]
-        return [[queue.popleft() for _ in range(min(size, self.max_chunk or size))] for size in sizes]
+        """The next chunk for each of ``idle`` workers: guided self-scheduling, a share of what is left.
+
+        Each chunk is the queue's length over twice the workers (at least one item), so a long map
+        takes few round trips while its end still balances item by item: a block of four NOMAD
+        points on two workers goes out one item at a time, as a worker that the machine's other
+        load slows down must not hold back items that an idle worker could take.
+        """
+        chunks = []
+        for _ in range(idle):
+            if not queue:
+                break
+            size = min(-(-len(queue) // (2 * len(self._pool))), self.max_chunk or len(queue))
+            chunks.append([queue.popleft() for _ in range(size)])
+        return chunks
 
     def map(self, items: Sequence, on_done: OnDone | None = None) -> list:
         results: list = [None] * len(items)

@@ -22,7 +22,8 @@ from .problem import VehicleAnalysis, baseline_assembly, build_problem
 from .recorder import Recorder
 from .report_context import SHOWN_FORMATS, ReportContext, report_formats
 from .report_html import write_html
-from .report_sections import SECTIONS
+from .report_parallel import build_sections
+from .report_sections import SECTIONS, optimum_figures_section
 from .report_status import run_status, writable_output
 
 
@@ -108,8 +109,8 @@ def _write(recorder: Recorder, manager: EvmdoPluginManager, out: Path, formats: 
     parts = [f"# Study `{config.name}`", config.description,
              run_status(context.finished, context.total, context.failed) + " Objective: " + objective + ".",
              _competition_line(recorder.meta("competition")), _formats_line(formats)]
-    for builder in SECTIONS:
-        parts += builder(context)
+    for blocks in build_sections(context, SECTIONS, in_child=[optimum_figures_section]):
+        parts += blocks
     path = out / "report.md"
     path.write_text("\n\n".join(p for p in parts if p) + "\n")
     write_html(path, title=f"evmdo study {config.name}", interactive=context.html_blocks)

@@ -42,10 +42,12 @@ PARETO_SAMPLES_PER_VARIABLE = 10
 
 
 #: NOMAD 4.6 sorts every block's candidates by a quadratic model of its cache (EVAL_QUEUE_SORT
-#: QUADRATIC_MODEL): it copies every cached point at each sort, so its cost grows with the run
-#: (measured: 8.3 s of NOMAD CPU over 2 000 points of a free blackbox, ~40 ms per block at the
-#: end). Sorting by the direction of the last success costs 1.1 s over the same run.
-SYSTEM_SEARCH_PARAMETERS = ("EVAL_QUEUE_SORT DIR_LAST_SUCCESS",)
+#: QUADRATIC_MODEL, a study's ``candidate_order: model``): it copies the cached points at each
+#: sort, so its cost grows with the run. Measured on a free blackbox (6 variables, 4 constraints,
+#: blocks of 4, NOMAD's CPU per point): 0.8 ms over the first 250 points, 2.7 ms at 500-1 000,
+#: 6.9 ms at 1 500-2 000; sorting by the direction of the last success: 0.3, 0.7 and 1.0 ms (the
+#: rest is the Nelder-Mead search's own scan of the cache).
+CANDIDATE_ORDER = {"model": (), "last_success": ("EVAL_QUEUE_SORT DIR_LAST_SUCCESS",)}
 
 
 def _workers(requested: int | None, config: StudyConfig) -> int:
@@ -105,7 +107,7 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
         x0 = coordinator.encode(start_point(config))
         recorded = set() if overwrite else recorded_points(run_dir)
         probes = {} if point_key(x0) in recorded else {point_key(x0): _probe(executor, coordinator, x0, source)}
-        if overwrite:
+        if overwrite and run_dir.exists():
             remove_run(run_dir)  # the new run is valid: only now does the old one go
         recorder = open_run(run_dir, config, baseline_path, fixed, coordinator, baseline, fingerprint, forced)
         recorder.set_meta("competition", competition)
@@ -177,7 +179,7 @@ def _search_parameters(config: StudyConfig) -> list[str]:
     if config.pareto:  # DMulti-MADS refuses MEGA_SEARCH_POLL
         return [f"LH_SEARCH {PARETO_SAMPLES_PER_VARIABLE * len(config.free_variables)} 0"]
     # search and poll points in one block keep every worker busy
-    return [*SYSTEM_SEARCH_PARAMETERS, *(["MEGA_SEARCH_POLL yes"] if config.block_size > 1 else [])]
+    return [*CANDIDATE_ORDER[config.candidate_order], *(["MEGA_SEARCH_POLL yes"] if config.block_size > 1 else [])]
 
 
 def run_study(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager, run_dir: Path, *,
