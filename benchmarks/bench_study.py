@@ -103,12 +103,17 @@ print(json.dumps({"wall_s": time.perf_counter() - started, "main_cpu_s": time.pr
 def machinery(study: str, budget: int, cost_ms: float, repeats: int, against: str | None) -> None:
     trees = {"this tree": None, **({f"against {against}": str(Path(against) / "core")} if against else {})}
     runs: dict[tuple[str, int], list[dict]] = {(tree, w): [] for tree in trees for w in (1, 2)}
+    def study_of(core: str | None) -> str:
+        """The other checkout's own study file when it has one (its evmdo may not know this one's keys)."""
+        theirs = Path(core).parent / Path(study).resolve().relative_to(ROOT) if core else None
+        return str(theirs) if theirs is not None and theirs.is_file() else study
+
     for _ in range(repeats):
         for tree, core in trees.items():
             for workers in (1, 2):
                 env = {**os.environ, **({"PYTHONPATH": core} if core else {})}
                 with tempfile.TemporaryDirectory() as run_dir:
-                    done = subprocess.run([sys.executable, "-c", MACHINERY_PROBE, study, str(budget), str(workers),
+                    done = subprocess.run([sys.executable, "-c", MACHINERY_PROBE, study_of(core), str(budget), str(workers),
                                            str(cost_ms), str(Path(run_dir) / "run")], capture_output=True, text=True, env=env)
                 if done.returncode:
                     raise SystemExit(f"machinery probe failed ({tree}):\n{done.stderr[-2000:]}")

@@ -107,6 +107,7 @@ class DaskExecutor:
 
     def _chunks(self, fresh: list[int], alone: list[tuple[int, ...]], free: int) -> list[tuple[int, ...]]:
         """Up to ``free`` chunks: first those to run as they are (``alone``), then ``fresh`` split evenly."""
+        free = max(0, free)  # the cluster may have lost threads since the chunks in flight went out
         chunks = alone[:free]
         del alone[:free]
         start = 0

@@ -57,6 +57,12 @@ def _packages_distributions() -> Mapping[str, list[str]]:
 
 def _distribution_version(obj: object) -> str:
     top = type(obj).__module__.split(".")[0]
+    try:  # a plugin's distribution is usually its package's name (evmdo_lapsim: evmdo-lapsim): no scan
+        distribution = metadata.distribution(top)
+        if top in (distribution.read_text("top_level.txt") or top).split():
+            return f"{distribution.metadata['Name']} {distribution.version}"
+    except metadata.PackageNotFoundError:
+        pass
     for name in _packages_distributions().get(top, []):
         try:
             return f"{name} {metadata.version(name)}"
