@@ -11,7 +11,7 @@ discrete choices. Durable face widths are memoised per tooth set, so nearby targ
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -29,14 +29,15 @@ ROOT_LIMIT_PCT = DAMAGE_LIMIT_PCT * (1.0 - 1e-9)  # stay durable when the design
 
 @dataclass
 class FaceWidthMemo:
-    """Lightest durable face widths per candidate row (NaN: not yet computed, inf: none within bounds)."""
+    """Lightest durable face widths per candidate row and the mass there (NaN: not yet computed, inf: none within bounds)."""
 
     fw1_in: np.ndarray
     fw2_in: np.ndarray
+    mass_kg: np.ndarray
 
     @classmethod
     def empty(cls, size: int) -> FaceWidthMemo:
-        return cls(np.full(size, np.nan), np.full(size, np.nan))
+        return cls(np.full(size, np.nan), np.full(size, np.nan), np.full(size, np.nan))
 
 
 def _log_excess(load, context: DurabilityContext, log_face):
@@ -102,39 +103,48 @@ def fill_face_widths(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarra
     lower, upper = np.concatenate([fw1_bounds[0], fw2_bounds[0]]), np.concatenate([fw1_bounds[1], fw2_bounds[1]])
     widths = _lightest_durable(both, context, lower, upper)
     memo.fw1_in[todo], memo.fw2_in[todo] = widths[:todo.size], widths[todo.size:]
+    per_fw = table.mass_per_fw_kg_per_in(todo)
+    memo.mass_kg[todo] = per_fw[0] * memo.fw1_in[todo] + per_fw[1] * memo.fw2_in[todo]
 
 
 @dataclass
 class ExactResult:
-    """The chosen row, its face widths and how many tooth sets were analysed."""
+    """The chosen row, its face widths and how many tooth sets the search looked at."""
 
     row: int | None
     fw1_in: float = float("nan")
     fw2_in: float = float("nan")
     visited: int = 0
     objective: float = float("inf")
-    considered: list[int] = field(default_factory=list)
 
 
 def branch_and_bound(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarray, context: DurabilityContext,
                      penalty: np.ndarray | None = None) -> ExactResult:
-    """Lightest durable row among ``rows`` (plus an optional per-row penalty on the objective)."""
+    """Lightest durable row among ``rows`` (ascending), plus an optional per-row penalty on the objective.
+
+    The answer is the least objective, ties to the least lower bound, then to the first row:
+    what visiting the rows in order of their bound gives. Only rows whose bound does not exceed
+    the best objective known can win or tie, so those the memo lacks are analysed, CHUNK at a
+    time, lightest bound first, until none is left; every other row is a masked look-up.
+    """
     extra = np.zeros(rows.size) if penalty is None else penalty
     bound = table.lightest_mass_kg[rows] + extra
-    order = np.argsort(bound, kind="stable")
-    best = ExactResult(row=None)
-    for start in range(0, rows.size, CHUNK):
-        chunk = order[start:start + CHUNK]
-        if bound[chunk[0]] >= best.objective:
+    while True:
+        mass = memo.mass_kg[rows]
+        known = ~np.isnan(mass)
+        objective = np.where(np.isfinite(mass), mass + extra, np.inf)
+        best = float(np.min(objective, initial=np.inf, where=known))
+        pending = np.flatnonzero(~known & (bound <= best))
+        if pending.size == 0:
             break
-        fill_face_widths(table, memo, rows[chunk], context)
-        best.visited += chunk.size
-        selected = rows[chunk]
-        per_fw = table.mass_per_fw_kg_per_in(selected)
-        mass = per_fw[0] * memo.fw1_in[selected] + per_fw[1] * memo.fw2_in[selected]
-        objective = np.where(np.isfinite(mass), mass + extra[chunk], np.inf)
-        k = int(np.argmin(objective))
-        if objective[k] < best.objective:
-            best.row, best.objective = int(selected[k]), float(objective[k])
-            best.fw1_in, best.fw2_in = float(memo.fw1_in[selected[k]]), float(memo.fw2_in[selected[k]])
-    return best
+        if pending.size > CHUNK:
+            pending = pending[np.argpartition(bound[pending], CHUNK)[:CHUNK]]
+        fill_face_widths(table, memo, rows[pending], context)
+    visited = int(np.count_nonzero(bound <= best))
+    if not np.isfinite(best):
+        return ExactResult(row=None, visited=visited)
+    ties = np.flatnonzero(objective == best)
+    k = int(ties[np.lexsort((ties, bound[ties]))[0]]) if ties.size > 1 else int(ties[0])
+    row = int(rows[k])
+    return ExactResult(row=row, fw1_in=float(memo.fw1_in[row]), fw2_in=float(memo.fw2_in[row]), visited=visited,
+                       objective=float(objective[k]))

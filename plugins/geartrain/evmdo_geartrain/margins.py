@@ -17,7 +17,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .durability import StageLoad, stage_loads, stages_damage
+from . import agma
+from .durability import StageLoad, stage_loads
+from .fatigue import GearSteel, miner_damage_pct
 from .model import DAMAGE_LIMIT_PCT, durability_context
 from .options import GearTrainOptions
 
@@ -27,20 +29,49 @@ SCALE_BRACKET = (1e-3, 1e3)  # a factor is reported at the bracket's end when da
 MARGINS = ("torque_scale_at_failure", "bending_safety_factor", "contact_safety_factor")
 
 
-def _repeat(load: StageLoad, times: int) -> StageLoad:
-    return type(load)(*(np.concatenate([getattr(load, f)] * times) for f in load.__dataclass_fields__))
+def _width_terms(load: StageLoad, face_width_in) -> np.ndarray:
+    """log(K_m K_s / F) per design and gear (m, 2): what the face width adds to each log stress ratio.
+
+    The same operations as :func:`durability.stage_damage`, done once per design instead of
+    once per grid round: the face widths do not change while a margin is searched.
+    """
+    face = np.maximum(np.broadcast_to(np.asarray(face_width_in, dtype=float), load.diametral_pitch.shape), 1e-9)
+    load_distribution = agma.load_distribution_factor(face, load.pinion_diameter_in)
+    size = agma.size_factor(face[:, None], load.lewis_y, load.diametral_pitch[:, None])
+    return np.log(load_distribution[:, None] * size / face[:, None])
 
 
-def design_margins(design: dict[str, np.ndarray], options: GearTrainOptions) -> dict[str, np.ndarray]:
-    """The three margins of designs given as arrays (one entry per design)."""
+def _worst_damages(stages, widths, steel: GearSteel, flank_masks, log_bending, log_contact, copies: int):
+    """Worst bending and worst pitting damage of every row (copy, design), percent.
+
+    ``log_bending``/``log_contact`` are the logs of the stress factors, one per row; the designs'
+    loads are broadcast over the copies, so the arrays (and their sums) are those of the loads
+    repeated ``copies`` times.
+    """
+    bending, surface = [], []
+    for load, width in zip(stages, widths):
+        size = load.cycles.shape[0]
+        shape = (copies * size,) + load.cycles.shape[1:]
+        cycles = np.broadcast_to(load.cycles[None], (copies,) + load.cycles.shape).reshape(shape)
+        ratio = (load.log_bending_ratio[None] + log_bending.reshape(copies, size, 1, 1)).reshape(shape)
+        life = steel.bending_life.inverse_cycles_from_log_ratio(ratio + np.tile(width, (copies, 1))[:, :, None])
+        bending.append(miner_damage_pct(cycles, life, flank_masks).max(axis=1))
+        ratio = (load.log_surface_ratio[None] + log_contact.reshape(copies, size, 1)).reshape(shape[:1] + shape[2:])
+        life = steel.surface_life.inverse_cycles_from_log_ratio(ratio + 0.5 * np.tile(width[:, :1], (copies, 1)))
+        surface.append(miner_damage_pct(cycles, life[:, None, :], flank_masks).max(axis=1))
+    return np.maximum(*bending), np.maximum(*surface)
+
+
+def design_margins(design: dict[str, np.ndarray], options: GearTrainOptions,
+                   loads: tuple[StageLoad, StageLoad] | None = None) -> dict[str, np.ndarray]:
+    """The three margins of designs given as arrays (one entry per design); ``loads`` when already built."""
     context = durability_context(options)
-    loads = stage_loads(design, context.bins, context.steel, options.planets)
+    loads = loads or stage_loads(design, context.bins, context.steel, options.planets)
+    widths = [_width_terms(load, design[k]) for load, k in zip(loads, ("fw1_in", "fw2_in"))]
     size = np.atleast_1d(np.asarray(design["fw1_in"], dtype=float)).size
 
     def durable_at(copies: int):
         """The durability test of ``copies`` x 3 x size rows: (grid point, search kind, design)."""
-        stages = (_repeat(loads[0], 3 * copies), _repeat(loads[1], 3 * copies))
-        faces = tuple(np.tile(np.atleast_1d(np.asarray(design[k], dtype=float)), 3 * copies) for k in ("fw1_in", "fw2_in"))
         kind = np.tile(np.repeat(np.arange(3), size), copies)  # torque scale, then S_F, then S_H searches
         torque, bending_only = kind == 0, kind == 1
 
@@ -48,9 +79,8 @@ def design_margins(design: dict[str, np.ndarray], options: GearTrainOptions) -> 
             factor = np.exp(log_factor)
             bending_factor = np.where(torque, factor, context.design_bending * np.where(bending_only, factor, 1.0))
             contact_factor = np.where(torque, np.sqrt(factor), context.design_contact * np.where(kind == 2, factor, 1.0))
-            bending, surface = stages_damage(stages, context.steel, faces, context.bins.flank_masks,
-                                             bending_factor, contact_factor)
-            bending, surface = bending.max(axis=1), surface.max(axis=1)
+            bending, surface = _worst_damages(loads, widths, context.steel, context.bins.flank_masks,
+                                              np.log(bending_factor), np.log(contact_factor), 3 * copies)
             worst = np.where(torque, np.maximum(bending, surface), np.where(bending_only, bending, surface))
             return worst <= DAMAGE_LIMIT_PCT
         return durable

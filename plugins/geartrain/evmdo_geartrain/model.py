@@ -18,7 +18,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from .durability import stage_loads, stages_damage
+from .durability import StageLoad, stage_loads, stages_damage
 from .fatigue import GearSteel, load_material
 from .kinematics import assembly_remainder, concentricity_error_teeth, gear_ratio, pitch_diameter_in, planet_clearance_in
 from .mass import axle_mass_kg, ring_outer_diameter_in
@@ -98,10 +98,11 @@ def geometry_constraints(d: dict, options: GearTrainOptions) -> dict[str, np.nda
     }
 
 
-def analyse(d: dict, options: GearTrainOptions) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
-    """Outputs and design constraints for designs given as arrays (one entry per design)."""
+def analyse(d: dict, options: GearTrainOptions,
+            stages: tuple[StageLoad, StageLoad] | None = None) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """Outputs and design constraints for designs given as arrays (one entry per design); ``stages`` when already built."""
     context = durability_context(options)
-    stages = stage_loads(d, context.bins, context.steel, options.planets)
+    stages = stages or stage_loads(d, context.bins, context.steel, options.planets)
     faces, masks = (d["fw1_in"], d["fw2_in"]), context.bins.flank_masks
     bending, surface = (np.minimum(damage, DAMAGE_REPORT_CAP_PCT) for damage in stages_damage(
         stages, context.steel, faces, masks, context.design_bending, context.design_contact))

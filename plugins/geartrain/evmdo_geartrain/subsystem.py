@@ -14,6 +14,7 @@ from evmdo.protocol import LocalProblem, Solution
 from evmdo.subsystem import Subsystem
 
 from .candidates import CandidateTable, candidate_table
+from .durability import stage_loads
 from .exact import ExactResult, FaceWidthMemo, branch_and_bound
 from .margins import design_margins
 from .model import DurabilityContext, analyse, design_arrays, durability_context
@@ -55,9 +56,10 @@ class GeartrainSubsystem(Subsystem):
         cache = self.__dict__.setdefault("_evaluations", BoundedCache(EVALUATION_CACHE_SIZE))
         cached = cache.get(key)
         if cached is None:
-            arrays = design_arrays(checked)
-            outputs, constraints = analyse(arrays, options)
-            outputs.update(design_margins(arrays, options))
+            arrays, context = design_arrays(checked), durability_context(options)
+            loads = stage_loads(arrays, context.bins, context.steel, options.planets)  # shared by both analyses
+            outputs, constraints = analyse(arrays, options, loads)
+            outputs.update(design_margins(arrays, options, loads))
             cached = Evaluation(
                 design=checked,
                 outputs={k: (v[0].tolist() if np.ndim(v) == 2 else float(v[0])) for k, v in outputs.items()},
