@@ -1,24 +1,34 @@
-"""Gear-train local optimizer timings: first call, cold call (new target) and repeated call (cache).
+"""Gear-train local optimizer timings, this tree against a reference revision of the plugin, in one run.
 
-Targets: at most 100 ms per cold call, the first call of a process included, and 1 ms per
-repeated call. The first call is measured in fresh interpreters (subprocesses, imports not
-counted: they are timed separately), median of ``--first-runs``; its CPU time is given too,
-because on a shared machine it is less noisy than the wall time. Run:
-    python benchmarks/bench_geartrain.py [--first-runs 9]
+Rows (CPU medians, ms; a shared machine makes CPU time less noisy than wall time):
+* first call: one optimization in a fresh interpreter (imports timed apart), median of ``--first-runs``;
+* new target: random thesis-option targets in 5..20 after a first call, each new to the process;
+* repeated: the same targets again (the core's response cache);
+* gear-train share: per system evaluation of the EVALUATION_PROBE of bench_speed.py (random decoded
+  points of examples/studies/all_events_battery2.yaml), the CPU spent in the two gear-train roles'
+  ``solve`` and ``evaluate`` (margins included), median over the points.
+
+The reference is the plugin's source at ``--reference`` (git archive into a temporary folder, put
+first on PYTHONPATH, so the same interpreter and core run both). Run:
+    python benchmarks/bench_geartrain.py [--reference 72ab83c] [--first-runs 5] [--points 40]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import subprocess
 import sys
-import time
+import tarfile
+import tempfile
+from io import BytesIO
+from pathlib import Path
 
+ROOT = Path(__file__).resolve().parents[1]
 FIRST_TARGET = 13.947
 
-# Run in a fresh interpreter: import, then time one optimization (nothing built or cached yet).
 FIRST_CALL = f"""
 import json, time
 started = time.perf_counter()
@@ -30,60 +40,102 @@ done, cpu = time.perf_counter(), time.process_time() - cpu
 print(json.dumps({{"import_ms": 1e3 * (imported - started), "first_call_ms": 1e3 * (done - imported), "first_call_cpu_ms": 1e3 * cpu}}))
 """
 
+IN_PROCESS = f"""
+import json, random, statistics, time
+from evmdo.contracts import Targets
+from evmdo_geartrain.options import GearTrainOptions
+from evmdo_geartrain.subsystem import GeartrainSubsystem
+subsystem, options = GeartrainSubsystem(), GearTrainOptions.thesis().model_dump()
+subsystem.optimize(Targets(values={{"gear_ratio_target": {FIRST_TARGET}}}, options=options))
+rng = random.Random(1)
+targets = [rng.uniform(5.0, 20.0) for _ in range(80)]
+def cpu_ms(target):
+    started = time.process_time()
+    subsystem.optimize(Targets(values={{"gear_ratio_target": target}}, options=options))
+    return 1e3 * (time.process_time() - started)
+new = [cpu_ms(t) for t in targets]
+repeated = [cpu_ms(t) for t in targets]
+print(json.dumps({{"new_target_median_ms": statistics.median(new), "new_target_last40_median_ms": statistics.median(new[40:]),
+                   "repeated_median_ms": statistics.median(repeated)}}))
+"""
 
-def _time(call) -> float:
-    started = time.perf_counter()
-    call()
-    return time.perf_counter() - started
+SHARE = """
+import os; os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+import json, random, statistics, sys, time
+from evmdo.plugins import get_plugin_manager
+from evmdo.study.config import load_study
+from evmdo.study.problem import build_problem
+from evmdo_geartrain.subsystem import GeartrainSubsystem
+spent = [0.0]
+def timed(method):
+    def wrapper(*args, **kwargs):
+        started = time.process_time()
+        try:
+            return method(*args, **kwargs)
+        finally:
+            spent[0] += time.process_time() - started
+    return wrapper
+GeartrainSubsystem.solve, GeartrainSubsystem.evaluate = timed(GeartrainSubsystem.solve), timed(GeartrainSubsystem.evaluate)
+config, _ = load_study(sys.argv[2])
+coordinator = build_problem(config, get_plugin_manager())
+rng = random.Random(0)
+lower, upper, _ = coordinator.bounds()
+points = [coordinator.decode([rng.uniform(lo, hi) for lo, hi in zip(lower, upper)]) for _ in range(int(sys.argv[1]))]
+coordinator.evaluate(points[0])
+share, total = [], []
+for point in points[1:]:
+    spent[0], started = 0.0, time.process_time()
+    coordinator.evaluate(point)
+    total.append(1e3 * (time.process_time() - started)); share.append(1e3 * spent[0])
+print(json.dumps({"geartrain_share_median_ms": statistics.median(share), "evaluation_median_ms": statistics.median(total)}))
+"""
 
 
-def first_calls(runs: int) -> list[dict]:
-    """Import and first-call times of ``runs`` fresh interpreters."""
-    results = []
-    for _ in range(runs):
-        output = subprocess.run([sys.executable, "-c", FIRST_CALL], capture_output=True, text=True, check=True).stdout
-        results.append(json.loads(output.strip().splitlines()[-1]))
-    return results
+def reference_tree(revision: str, folder: Path) -> Path:
+    """The geartrain plugin's package at ``revision``, extracted under ``folder``; the folder to put on PYTHONPATH."""
+    archive = subprocess.run(["git", "-C", str(ROOT), "archive", "--format=tar", revision, "plugins/geartrain/evmdo_geartrain"],
+                             check=True, capture_output=True).stdout
+    with tarfile.open(fileobj=BytesIO(archive)) as tar:
+        tar.extractall(folder, filter="data")
+    return folder / "plugins" / "geartrain"
 
 
-def in_process() -> dict:
-    """Cold, nearby and repeated calls after a first call in this process."""
-    from evmdo.contracts import Targets
-    from evmdo_geartrain.subsystem import GeartrainSubsystem
+def probe(code: str, *args: str, path: Path | None = None) -> dict:
+    env = dict(os.environ)
+    if path is not None:
+        env["PYTHONPATH"] = os.pathsep.join([str(path), env.get("PYTHONPATH", "")])
+    done = subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True, env=env, cwd=ROOT)
+    if done.returncode:
+        raise SystemExit(f"probe failed:\n{done.stderr[-2000:]}")
+    return json.loads(done.stdout.strip().splitlines()[-1])
 
-    subsystem = GeartrainSubsystem()
-    subsystem.optimize(Targets(values={"gear_ratio_target": FIRST_TARGET}))
-    # new, unrelated targets spread over the range the system explores (nothing memoised nearby)
-    spread = [5.0 + 0.71 * k for k in range(24)]
-    cold = [_time(lambda t=t: subsystem.optimize(Targets(values={"gear_ratio_target": t}))) for t in spread]
-    # nearby targets, as the system optimizer sends them: new responses, reused face-width roots
-    nearby = [_time(lambda t=t: subsystem.optimize(Targets(values={"gear_ratio_target": t})))
-              for t in (FIRST_TARGET + 0.013 * k for k in range(1, 25))]
-    repeated = [_time(lambda t=t: subsystem.optimize(Targets(values={"gear_ratio_target": t}))) for t in spread * 4]
+
+def measure(path: Path | None, first_runs: int, points: int) -> dict:
+    """Every row for one tree (``path``: the reference plugin's folder, None for this tree)."""
+    firsts = [probe(FIRST_CALL, path=path) for _ in range(first_runs)]
     return {
-        "cold_new_target_median_ms": 1e3 * statistics.median(cold),
-        "cold_new_target_max_ms": 1e3 * max(cold),
-        "nearby_target_median_ms": 1e3 * statistics.median(nearby),
-        "repeated_call_median_ms": 1e3 * statistics.median(repeated),
+        "first_call_cpu_median_ms": statistics.median(r["first_call_cpu_ms"] for r in firsts),
+        "first_call_wall_median_ms": statistics.median(r["first_call_ms"] for r in firsts),
+        **probe(IN_PROCESS, path=path),
+        **probe(SHARE, str(points + 1), "examples/studies/all_events_battery2.yaml", path=path),
     }
 
 
-def main(first_runs: int = 9) -> dict:
-    firsts = first_calls(first_runs)
-    first_ms = [r["first_call_ms"] for r in firsts]
-    result = {
-        "first_call_fresh_process_median_ms": statistics.median(first_ms),
-        "first_call_fresh_process_max_ms": max(first_ms),
-        "first_call_fresh_process_cpu_median_ms": statistics.median(r["first_call_cpu_ms"] for r in firsts),
-        "first_call_runs": first_runs,
-        "import_median_ms": statistics.median(r["import_ms"] for r in firsts),
-        **in_process(),
-        "targets_ms": {"first_and_cold": 100.0, "repeated": 1.0},
-    }
-    return result
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--reference", default="72ab83c", help="git revision of the plugin to compare against")
+    parser.add_argument("--first-runs", type=int, default=5, help="fresh interpreters for the first-call median")
+    parser.add_argument("--points", type=int, default=40, help="random system points for the gear-train share")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as folder:
+        reference = measure(reference_tree(args.reference, Path(folder)), args.first_runs, args.points)
+    now = measure(None, args.first_runs, args.points)
+    print(f"load average: {os.getloadavg()[0]:.2f} (1 min)")
+    print(f"{'row':34s} {args.reference:>12s} {'now':>10s} {'ratio':>7s}")
+    for key in now:
+        print(f"{key:34s} {reference[key]:12.2f} {now[key]:10.2f} {reference[key] / now[key]:7.2f}")
+    print(json.dumps({"reference": args.reference, "before": reference, "now": now}))
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--first-runs", type=int, default=9, help="fresh interpreters for the first-call median")
-    print(json.dumps(main(parser.parse_args().first_runs), indent=1))
+    main()

@@ -8,7 +8,7 @@ and reused for every target.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
@@ -38,6 +38,25 @@ class CandidateTable:
     gear_ratio: np.ndarray  # (2n,)
     lightest_mass_kg: np.ndarray  # (2n,)
     face_width_tolerance_in: float = 0.0  # allowance below FW >= 8/DP, part of the lower bounds
+    ratio_order: np.ndarray = field(default_factory=lambda: np.empty(0, dtype=np.int64))  # rows by gear ratio
+    sorted_ratio: np.ndarray = field(default_factory=lambda: np.empty(0))
+
+    def __post_init__(self) -> None:
+        if self.ratio_order.size != self.gear_ratio.size:
+            order = np.argsort(self.gear_ratio, kind="stable")
+            object.__setattr__(self, "ratio_order", order)
+            object.__setattr__(self, "sorted_ratio", self.gear_ratio[order])
+
+    def window_rows(self, target: float, slack: float) -> np.ndarray:
+        """The rows with |GR - target| <= slack as the float arithmetic gives it, in ratio order (not row order).
+
+        GR - target rounds monotonically in GR, so these rows are one run of the ratio-sorted
+        table: a search a hair wider, then the exact test on that run only.
+        """
+        widen = 1e-9 * (abs(target) + slack + 1.0)
+        start, stop = np.searchsorted(self.sorted_ratio, [target - slack - widen, target + slack + widen])
+        run = self.sorted_ratio[start:stop]
+        return self.ratio_order[start:stop][np.abs(run - target) <= slack]
 
     def __len__(self) -> int:
         return self.gear_ratio.size

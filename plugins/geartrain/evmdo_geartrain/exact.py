@@ -120,10 +120,10 @@ class ExactResult:
 
 def branch_and_bound(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarray, context: DurabilityContext,
                      penalty: np.ndarray | None = None) -> ExactResult:
-    """Lightest durable row among ``rows`` (ascending), plus an optional per-row penalty on the objective.
+    """Lightest durable row among ``rows`` (in any order), plus an optional per-row penalty on the objective.
 
     The answer is the least objective, ties to the least lower bound, then to the first row:
-    what visiting the rows in order of their bound gives. Only rows whose bound does not exceed
+    what visiting the rows (ascending) in order of their bound gives. Only rows whose bound does not exceed
     the best objective known can win or tie, so those the memo lacks are analysed, CHUNK at a
     time, lightest bound first, until none is left; every other row is a masked look-up.
     """
@@ -144,7 +144,7 @@ def branch_and_bound(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarra
     if not np.isfinite(best):
         return ExactResult(row=None, visited=visited)
     ties = np.flatnonzero(objective == best)
-    k = int(ties[np.lexsort((ties, bound[ties]))[0]]) if ties.size > 1 else int(ties[0])
+    k = int(ties[np.lexsort((rows[ties], bound[ties]))[0]]) if ties.size > 1 else int(ties[0])
     row = int(rows[k])
     return ExactResult(row=row, fw1_in=float(memo.fw1_in[row]), fw2_in=float(memo.fw2_in[row]), visited=visited,
                        objective=float(objective[k]))

@@ -89,14 +89,13 @@ class GeartrainSubsystem(Subsystem):
         table = _table(options)
         memo = _memo(options.model_copy(update={"ratio_slack": 1.0}))
         context = durability_context(options)
-        everything = np.arange(len(table))
         window = problem.window(RATIO_TARGET)
         if window is not None:
             result = self._nested_exact(table, memo, context, *window)
         elif RATIO_TARGET in problem.priced:
-            result = branch_and_bound(table, memo, everything, context, problem.penalty({"gear_ratio": table.gear_ratio}))
+            result = branch_and_bound(table, memo, table.ratio_order, context, problem.penalty({"gear_ratio": table.sorted_ratio}))
         else:
-            result = branch_and_bound(table, memo, everything, context)
+            result = branch_and_bound(table, memo, table.ratio_order, context)
         assert result.row is not None, "the exact search always ends on a row (the closest ratio at worst)"
         return Solution(design=self._row_design(table, result.row, result.fw1_in, result.fw2_in),
                         evaluations=result.visited)
@@ -105,20 +104,17 @@ class GeartrainSubsystem(Subsystem):
     def _nested_exact(table: CandidateTable, memo: FaceWidthMemo, context: DurabilityContext, target: float,
                       slack: float) -> ExactResult:
         """Lightest durable design in the ratio window; else the least ratio violation that is durable."""
-        excess = table.gear_ratio - target  # in place from here: one temporary over the whole table
-        np.abs(excess, out=excess)
-        excess -= slack
-        np.maximum(excess, 0.0, out=excess)
-        result = branch_and_bound(table, memo, np.flatnonzero(excess == 0.0), context)
+        result = branch_and_bound(table, memo, table.window_rows(target, slack), context)
         visited = result.visited
-        if result.row is None:
+        if result.row is None:  # the whole table's violations, once: rare, and far from the window
+            excess = np.maximum(np.abs(table.gear_ratio - target) - slack, 0.0)
             for level in np.unique(excess[excess > 0.0])[:64]:
                 result = branch_and_bound(table, memo, np.flatnonzero(excess == level), context)
                 visited += result.visited
                 if result.row is not None:
                     break
         if result.row is None:  # nothing durable anywhere near: closest ratio at its widest faces
-            row = int(np.argmin(excess))
+            row = int(np.argmin(np.maximum(np.abs(table.gear_ratio - target) - slack, 0.0)))
             fw1_bounds, fw2_bounds = table.face_width_bounds_in(row)
             result.row, result.fw1_in, result.fw2_in = row, float(fw1_bounds[1]), float(fw2_bounds[1])
         result.visited = visited
