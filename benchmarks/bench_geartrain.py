@@ -2,11 +2,13 @@
 
 Rows (CPU medians, ms; a shared machine makes CPU time less noisy than wall time):
 * first call: one optimization in a fresh interpreter (imports timed apart), median of ``--first-runs``;
-* new target: random thesis-option targets in 5..20 after a first call, each new to the process;
+* new target: 80 random thesis-option targets in 5..20 after a first call, each new to the process
+  (median, slowest: the one-off warm-up of the exact search falls on one of them, and the total);
 * repeated: the same targets again (the core's response cache);
 * gear-train share: per system evaluation of the EVALUATION_PROBE of bench_speed.py (random decoded
   points of examples/studies/all_events_battery2.yaml), the CPU spent in the two gear-train roles'
-  ``solve`` and ``evaluate`` (margins included), median over the points.
+  ``solve`` and ``evaluate`` (margins included): median, mean and slowest over the points (the
+  slowest holds the per-process warm-up, see evmdo_geartrain.warmup).
 
 The reference is the plugin's source at ``--reference`` (git archive into a temporary folder, put
 first on PYTHONPATH, so the same interpreter and core run both). Run:
@@ -55,8 +57,8 @@ def cpu_ms(target):
     return 1e3 * (time.process_time() - started)
 new = [cpu_ms(t) for t in targets]
 repeated = [cpu_ms(t) for t in targets]
-print(json.dumps({{"new_target_median_ms": statistics.median(new), "new_target_last40_median_ms": statistics.median(new[40:]),
-                   "repeated_median_ms": statistics.median(repeated)}}))
+print(json.dumps({{"new_target_median_ms": statistics.median(new), "new_target_slowest_ms": max(new),
+                   "new_targets_total_ms": sum(new), "repeated_median_ms": statistics.median(repeated)}}))
 """
 
 SHARE = """
@@ -87,7 +89,8 @@ for point in points[1:]:
     spent[0], started = 0.0, time.process_time()
     coordinator.evaluate(point)
     total.append(1e3 * (time.process_time() - started)); share.append(1e3 * spent[0])
-print(json.dumps({"geartrain_share_median_ms": statistics.median(share), "evaluation_median_ms": statistics.median(total)}))
+print(json.dumps({"geartrain_share_median_ms": statistics.median(share), "geartrain_share_mean_ms": statistics.mean(share),
+                  "geartrain_share_slowest_ms": max(share), "evaluation_median_ms": statistics.median(total)}))
 """
 
 

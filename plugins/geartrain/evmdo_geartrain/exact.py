@@ -127,14 +127,12 @@ def branch_and_bound(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarra
     the best objective known can win or tie, so those the memo lacks are analysed, CHUNK at a
     time, lightest bound first, until none is left; every other row is a masked look-up.
     """
-    extra = np.zeros(rows.size) if penalty is None else penalty
-    bound = table.lightest_mass_kg[rows] + extra
+    bound = table.lightest_mass_kg[rows] if penalty is None else table.lightest_mass_kg[rows] + penalty
     while True:
-        mass = memo.mass_kg[rows]
-        known = ~np.isnan(mass)
-        objective = np.where(np.isfinite(mass), mass + extra, np.inf)
-        best = float(np.min(objective, initial=np.inf, where=known))
-        pending = np.flatnonzero(~known & (bound <= best))
+        mass = memo.mass_kg[rows]  # NaN: not analysed yet, inf: not durable
+        objective = mass if penalty is None else mass + penalty
+        best = float(np.fmin.reduce(objective, initial=np.inf))  # fmin skips the NaN
+        pending = np.flatnonzero(np.isnan(objective) & (bound <= best))
         if pending.size == 0:
             break
         if pending.size > CHUNK:

@@ -21,11 +21,13 @@ from .model import DurabilityContext, analyse, design_arrays, durability_context
 from .nomad_solver import nomad_optimize
 from .options import GearTrainOptions
 from .spec import RATIO_TARGET, geartrain_spec
+from .warmup import warm_windows, window_optima
 
 DEFAULT_NOMAD_BUDGET = 1000
 #: Analysed designs kept per process: a study's tooth sets repeat (about 20 distinct chosen designs in 1 500
 #: all-events evaluations), and their durability margins cost a root-find per stage and load.
 EVALUATION_CACHE_SIZE = 1024
+WARM_AFTER_CALLS = 8  # windows with the same options and slack before the process warms up for them
 
 
 @lru_cache(maxsize=8)
@@ -36,6 +38,18 @@ def _memo(options: GearTrainOptions) -> FaceWidthMemo:
 
 def _table(options: GearTrainOptions) -> CandidateTable:
     return candidate_table(options.planets, options.max_outer_diameter_in, options.face_width_rule_tolerance_in)
+
+
+def _evaluations(arrays: dict[str, np.ndarray], options: GearTrainOptions, designs: list[dict]) -> list[Evaluation]:
+    """The evaluations (margins included) of designs given as arrays, one per entry of ``designs``."""
+    context = durability_context(options)
+    loads = stage_loads(arrays, context.bins, context.steel, options.planets)  # shared by both analyses
+    outputs, constraints = analyse(arrays, options, loads)
+    outputs.update(design_margins(arrays, options, loads))
+    outputs_lists = {k: v.tolist() for k, v in outputs.items()}
+    constraint_lists = {k: np.asarray(v, dtype=float).tolist() for k, v in constraints.items()}
+    return [Evaluation(design=checked, outputs={k: v[i] for k, v in outputs_lists.items()},
+                       constraints={k: v[i] for k, v in constraint_lists.items()}) for i, checked in enumerate(designs)]
 
 
 class GeartrainSubsystem(Subsystem):
@@ -56,16 +70,30 @@ class GeartrainSubsystem(Subsystem):
         cache = self.__dict__.setdefault("_evaluations", BoundedCache(EVALUATION_CACHE_SIZE))
         cached = cache.get(key)
         if cached is None:
-            arrays, context = design_arrays(checked), durability_context(options)
-            loads = stage_loads(arrays, context.bins, context.steel, options.planets)  # shared by both analyses
-            outputs, constraints = analyse(arrays, options, loads)
-            outputs.update(design_margins(arrays, options, loads))
-            cached = Evaluation(
-                design=checked,
-                outputs={k: (v[0].tolist() if np.ndim(v) == 2 else float(v[0])) for k, v in outputs.items()},
-                constraints={k: float(v[0]) for k, v in constraints.items()})
+            cached = _evaluations(design_arrays(checked), options, [checked])[0]
             cache.put(key, cached)
         return cached.model_copy(deep=True)  # callers own their copy
+
+    def _warm(self, problem: LocalProblem[GearTrainOptions], table: CandidateTable, memo: FaceWidthMemo,
+              context: DurabilityContext, slack: float) -> None:
+        """Once per process, options and slack: analyse every row a window can visit, and evaluate the windows' optima.
+
+        Done at the WARM_AFTER_CALLS-th window with them (a study, not a test's few calls). About
+        a second, after which a window is a masked look-up and its optimum's evaluation a cache
+        hit (``warmup``); the evaluations are those one design at a time gives.
+        """
+        options, seen = problem.options, self.__dict__.setdefault("_windows_seen", {})
+        seen[options, slack] = calls = seen.get((options, slack), 0) + 1
+        if calls != WARM_AFTER_CALLS or not warm_windows(table, memo, context, slack):
+            return
+        rows = window_optima(table, memo, slack)
+        if rows.size == 0:
+            return
+        arrays = table.rows(rows) | {"fw1_in": memo.fw1_in[rows], "fw2_in": memo.fw2_in[rows]}
+        designs = [self.check_design(self._row_design(table, int(row), memo.fw1_in[row], memo.fw2_in[row])) for row in rows]
+        cache = self.__dict__.setdefault("_evaluations", BoundedCache(EVALUATION_CACHE_SIZE))
+        for checked, evaluation in zip(designs, _evaluations(arrays, options, designs)):
+            cache.put((tuple(sorted(checked.items())), options), evaluation)
 
     def objective(self, outputs: Mapping[str, Any], options: GearTrainOptions | None = None) -> Any:
         """Problem 4.11 minimises the axle pair's gear-train mass."""
@@ -91,6 +119,7 @@ class GeartrainSubsystem(Subsystem):
         context = durability_context(options)
         window = problem.window(RATIO_TARGET)
         if window is not None:
+            self._warm(problem, table, memo, context, window[1])
             result = self._nested_exact(table, memo, context, *window)
         elif RATIO_TARGET in problem.priced:
             result = branch_and_bound(table, memo, table.ratio_order, context, problem.penalty({"gear_ratio": table.sorted_ratio}))
