@@ -23,6 +23,8 @@ from .target_groups import SCREENED_OPTION_SETS, ScreenedSpace, TargetGroups, sc
 
 #: Relative width of a violation tie (the least violation and those within it are equally good).
 TIE_TOLERANCE = 1e-12
+#: Groups whose target constraints an infeasible call evaluates at a time (in order of target-free violation).
+GROUP_CHUNK = 1024
 
 
 @dataclass(frozen=True)
@@ -41,26 +43,33 @@ def solve_exhaustive(space: DesignSpace, problem: LocalProblem[AccumulatorOption
     if problem.priced:  # the penalty makes the objective depend on the targets: compare every design
         return solve_exhaustive_reference(space, problem)
     groups, tables = _tables(space, problem)
-    g = problem.target_constraints(groups.outputs)
-    target_ok = np.ones(groups.count, dtype=bool)
-    for values in g.values():
-        target_ok &= values <= 0.0
-    feasible = target_ok[tables.screened_groups]
+    feasible = np.ones(len(tables.screened), dtype=bool)
+    for values in problem.target_constraints(tables.screened_outputs).values():
+        feasible &= values <= 0.0
     count = int(np.count_nonzero(feasible))
     if count:
         index = int(tables.screened[np.argmax(feasible)])
         return SolverResult(index, float(tables.objective[index]), space.size, count)
     scales = constraint_scales(problem.values, problem.options)
-    # the same sum, in the same order, as the reference's over designs: equal outputs give equal terms
-    target_violation = sum(np.maximum(values, 0.0) / scales[name] for name, values in g.items()) if g \
-        else np.zeros(groups.count)
-    group_least = tables.least_design_violation + target_violation
-    least = group_least.min()  # = the least over designs: rounding dv + t is monotone in dv
+    least, parts = np.inf, []
+    # groups in order of their least target-free violation: once that alone exceeds the tie threshold of
+    # the least total violation found so far, no later group can reach or tie the least
+    for start in range(0, groups.count, GROUP_CHUNK):
+        if tables.least_violation[start] > least + TIE_TOLERANCE * max(least, 1.0):
+            break
+        g = problem.target_constraints({name: values[start:start + GROUP_CHUNK] for name, values in tables.ordered_outputs.items()})
+        # the reference's sum, term by term: equal outputs give equal terms
+        target_violation = sum(np.maximum(values, 0.0) / scales[name] for name, values in g.items()) if g \
+            else np.zeros(len(tables.least_violation[start:start + GROUP_CHUNK]))
+        total = tables.least_violation[start:start + GROUP_CHUNK] + target_violation
+        least = min(least, total.min())  # = the least over the designs: rounding dv + t is monotone in dv
+        parts.append((start, total, target_violation))
     threshold = least + TIE_TOLERANCE * max(least, 1.0)
     tied = []
-    for group in np.flatnonzero(group_least <= threshold).tolist():
-        members = groups.group_members(group)
-        tied.append(members[tables.design_violation[members] + target_violation[group] <= threshold])
+    for start, total, target_violation in parts:
+        for position in np.flatnonzero(total <= threshold).tolist():
+            members = groups.group_members(int(tables.by_least_violation[start + position]))
+            tied.append(members[tables.design_violation[members] + target_violation[position] <= threshold])
     candidates = np.sort(np.concatenate(tied))  # design order: the first of equal objectives wins, as argmin
     index = int(candidates[np.argmin(tables.objective[candidates])])
     return SolverResult(index, float(tables.objective[index]), space.size, 0)

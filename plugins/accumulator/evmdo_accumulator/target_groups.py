@@ -5,9 +5,10 @@ depend on the cell and the cell counts in series and in parallel only: the 518 4
 about 29 000 distinct triples. Grouped by them (:class:`TargetGroups`, once per space), a call
 evaluates its target constraints once per group instead of once per design. Per options
 (:class:`ScreenedSpace`) the designs that pass the target-free screen are kept in objective
-order, and the least target-free violation of each group: the feasible optimum is then the
-first screened design whose group meets the targets, and the least violation of an infeasible
-call is looked for only in the groups that can reach it.
+order with their targeted outputs, and the groups in order of their least target-free
+violation: the feasible optimum is then the first screened design that meets the targets, and
+the least violation of an infeasible call is looked for only in the groups whose target-free
+violation alone does not already exceed it.
 """
 
 from __future__ import annotations
@@ -67,16 +68,20 @@ class ScreenedSpace:
 
     :ivar objective: the local objective of every design (no penalty: nothing is priced).
     :ivar screened: the designs meeting every target-free constraint, by (objective, index).
-    :ivar screened_groups: their groups.
+    :ivar screened_outputs: their targeted outputs.
     :ivar design_violation: every design's normalised target-free violation.
-    :ivar least_design_violation: its least value in each group.
+    :ivar by_least_violation: the groups by their least target-free violation (ascending).
+    :ivar least_violation: that least violation, in that order.
+    :ivar ordered_outputs: the groups' targeted outputs, in that order.
     """
 
     objective: np.ndarray
     screened: np.ndarray
-    screened_groups: np.ndarray
+    screened_outputs: dict[str, np.ndarray]
     design_violation: np.ndarray
-    least_design_violation: np.ndarray
+    by_least_violation: np.ndarray
+    least_violation: np.ndarray
+    ordered_outputs: dict[str, np.ndarray]
 
 
 def screened_space(groups: TargetGroups, objective: np.ndarray, design_ok: np.ndarray,
@@ -85,4 +90,6 @@ def screened_space(groups: TargetGroups, objective: np.ndarray, design_ok: np.nd
     passing = np.flatnonzero(design_ok)
     screened = passing[np.argsort(objective[passing], kind="stable")]  # ties stay in design order
     least = np.minimum.reduceat(design_violation[groups.members], groups.start[:-1])
-    return ScreenedSpace(objective, screened, groups.group_of[screened], design_violation, least)
+    order = np.argsort(least, kind="stable")
+    return ScreenedSpace(objective, screened, {name: values[groups.group_of[screened]] for name, values in groups.outputs.items()},
+                         design_violation, order, least[order], {name: values[order] for name, values in groups.outputs.items()})

@@ -69,3 +69,14 @@ def test_groups_hold_designs_of_equal_targeted_outputs():
     assert sorted(groups.members.tolist()) == list(range(space.size))
     for name in names:
         assert np.array_equal(groups.outputs[name][groups.group_of], space.outputs[name])
+
+
+def test_small_group_chunks_give_the_same_optimum(monkeypatch):
+    """Many chunks scanned before the least violation is certain: the stopping rule must not cut a tie."""
+    import evmdo_accumulator.exhaustive as exhaustive
+
+    monkeypatch.setattr(exhaustive, "GROUP_CHUNK", 37)
+    rng, space = np.random.default_rng(7), design_space(SUBSYSTEM.cells)
+    for _ in range(20):
+        problem = LocalProblem(SUBSYSTEM, Targets(values=random_targets(rng), options=OPTION_SETS["rules on"]))
+        assert solve_exhaustive(space, problem) == solve_exhaustive_reference(space, problem), problem.values
