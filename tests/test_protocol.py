@@ -145,3 +145,20 @@ def test_a_tolerance_option_the_model_lacks_is_a_spec_error():
         SubsystemSpec(name="bad", version="1", design_variables=[RealVariable(name="x", lower=0, upper=1)],
                       targets=[TargetSpec(name="t", lower=0, upper=1, output="y", tolerance_option="y_slack")],
                       outputs=[OutputSpec(name="y")], baseline_design={"x": 0.5}, options_model=BaseModel)
+
+
+def test_a_constructed_response_is_a_valid_one(grid):
+    """respond() builds responses without validating them again; what it builds must validate."""
+    from evmdo.contracts import Response
+
+    for targets in (Targets(values={"y_target": 3.0}), Targets(values={"y_target": 9.9, "z_max": 5.0}),
+                    Targets(values={"y_target": 3.0}, multipliers={"y_target": 0.5}, weights={"y_target": 2.0})):
+        response = grid.optimize(targets)
+        assert Response.model_validate(response.model_dump()) == response
+        assert Response.model_validate_json(response.model_dump_json()) == response
+    evaluation = grid.evaluate({"x": 1.0})
+    with pytest.raises(ValueError, match="status"):
+        grid.respond(evaluation, Targets(), evaluations=1, started=0.0, solver="scan", status="guessed")
+    numpy_numbers = grid.respond(evaluation, Targets(), objective=np.float64(1.0), penalty=np.float64(0.0),
+                                 evaluations=np.int64(3), started=0.0, solver="scan")
+    assert type(numpy_numbers.evaluations) is int and type(numpy_numbers.objective) is float

@@ -102,7 +102,7 @@ class LocalProblem(Generic[Options]):
         if self.solver not in self.spec.solvers:
             raise InputError(f"{self.spec.name}: unknown solver; choose one of {self.spec.solvers}", key="solver",
                              value=targets.solver)
-        check_penalty_targets(self.spec, targets.model_copy(update={"values": sent}))
+        check_penalty_targets(self.spec, targets, sent)
         self.priced = priced_targets(targets)
         self.budget, self.seed = targets.budget, targets.seed
 

@@ -7,7 +7,7 @@ import warnings
 from abc import ABC, abstractmethod
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import Any, ClassVar, cast, get_args
 
 from pydantic import BaseModel
 
@@ -26,6 +26,9 @@ from .contracts import (
 )
 from .errors import InputError
 from .protocol import LocalProblem, Solution, parse_options, run_protocol
+
+#: How a response can have been produced (:attr:`Response.status`).
+RESPONSE_STATUSES: tuple[str, ...] = get_args(Response.model_fields["status"].annotation)
 
 
 class Subsystem(ABC):
@@ -121,24 +124,29 @@ class Subsystem(ABC):
         ``target_constraints`` are the relaxed target constraints in g <= 0 form; they count
         toward feasibility and violation like the design constraints.
         """
-        constraints = dict(evaluation.constraints)
-        constraints.update(target_constraints or {})
-        violations = {name: float(g) for name, g in constraints.items() if g > 0.0}
-        return Response(
+        constraints = {name: float(g) for name, g in evaluation.constraints.items()}
+        constraints.update({name: float(g) for name, g in (target_constraints or {}).items()})
+        violations = {name: g for name, g in constraints.items() if g > 0.0}
+        if status not in RESPONSE_STATUSES or evaluations < 0:
+            raise ValueError(f"a response's status is one of {RESPONSE_STATUSES} and its evaluations >= 0, "
+                             f"got {status!r} and {evaluations}")
+        # built from a validated Evaluation and numbers made here: constructed, not validated again
+        # (a response is validated where it crosses a process boundary, as JSON or a journal row)
+        return Response.model_construct(
             subsystem=self.spec.name,
             design=dict(evaluation.design),
             outputs=dict(evaluation.outputs),
             feasible=not violations,
             violation=float(sum(violations.values())),
             constraint_violations=violations,
-            constraints={name: float(g) for name, g in constraints.items()},
+            constraints=constraints,
             target_deviation=target_deviation(self.spec, evaluation, targets),
-            objective=objective,
-            penalty=penalty,
-            evaluations=evaluations,
-            wall_time_s=time.perf_counter() - started,
-            solver=solver,
-            status=status,
+            objective=None if objective is None else float(objective),
+            penalty=float(penalty),
+            evaluations=int(evaluations),
+            wall_time_s=max(time.perf_counter() - started, 0.0),
+            solver=str(solver),
+            status=cast(Any, status),  # checked above
         )
 
 

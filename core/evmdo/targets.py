@@ -82,10 +82,14 @@ def priced_targets(targets: Targets) -> frozenset[str]:
     return frozenset(set(targets.multipliers) | set(targets.weights))
 
 
-def check_penalty_targets(spec: SubsystemSpec, targets: Targets) -> None:
-    """Raise :class:`InputError` for a multiplier or weight without a target, or a negative weight."""
+def check_penalty_targets(spec: SubsystemSpec, targets: Targets, values: Mapping[str, float] | None = None) -> None:
+    """Raise :class:`InputError` for a multiplier or weight without a target, or a negative weight.
+
+    ``values`` are the target values to check against (``targets.values`` when None).
+    """
+    values = targets.values if values is None else values
     for group in ("multipliers", "weights"):
-        unknown = set(getattr(targets, group)) - set(targets.values)
+        unknown = set(getattr(targets, group)) - set(values)
         if unknown:
             raise InputError(f"{spec.name}: {group} name targets that were not sent: {sorted(unknown)}",
                              key=group, value=sorted(unknown))
@@ -93,7 +97,7 @@ def check_penalty_targets(spec: SubsystemSpec, targets: Targets) -> None:
         if weight < 0.0:
             raise InputError(f"{spec.name}: penalty weight must be >= 0, got {weight}", key=f"weights.{name}", value=weight)
     outputs = {t.name: t.output for t in spec.targets}
-    for name in targets.values:
+    for name in values:
         if outputs.get(name) is None:
             raise InputError(f"{spec.name}: target '{name}' names no output to compare with", key="values", value=name)
 
