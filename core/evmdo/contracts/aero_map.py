@@ -121,6 +121,11 @@ class AeroMap(Contract):
         return all(np.array_equal(getattr(self, name), getattr(other, name)) for name in AXES + GRIDS) and all(
             getattr(self, name) == getattr(other, name) for name in type(self).model_fields if name not in AXES + GRIDS)
 
+    def __setstate__(self, state: dict[Any, Any]) -> None:  # unpickled arrays come back writeable
+        super().__setstate__(state)
+        for name in AXES + GRIDS:
+            getattr(self, name).setflags(write=False)
+
     def arrays(self) -> tuple[np.ndarray, ...]:
         """The axes then the grids (:data:`AXES` + :data:`GRIDS`) as read-only float arrays."""
         return tuple(getattr(self, name) for name in AXES + GRIDS)

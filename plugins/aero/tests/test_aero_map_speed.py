@@ -4,6 +4,8 @@
 trend); the predictor now broadcasts the trend's terms instead, which must change no bit.
 """
 
+import pickle
+
 import numpy as np
 import pytest
 
@@ -62,6 +64,8 @@ def test_a_built_map_keeps_read_only_arrays_and_round_trips_as_lists(surrogate):
     dumped = aero_map.model_dump()
     assert isinstance(dumped["downforce_area_m2"], list) and isinstance(dumped["downforce_area_m2"][0][0], list)
     assert AeroMap.model_validate_json(aero_map.model_dump_json()) == aero_map
+    received = pickle.loads(pickle.dumps(aero_map))  # what a worker process sends back
+    assert received == aero_map and not received.downforce_area_m2.flags.writeable
     contribution = VehicleContribution(role="aero", aero_map=aero_map)
     assert contribution.aero_map is aero_map  # no copy, no conversion inside the process
     assert VehicleContribution.model_validate(contribution.model_dump()).aero_map == aero_map
