@@ -125,6 +125,8 @@ def _power_limited_top_speed(vehicle: VehicleModel, low: float, high: float, pow
     Without it a power-limited car (a low endurance power limit) would be capped at the grid
     speed below its real top speed, up to one speed step slow on every straight.
     """
+    if compiled:
+        return kernel.power_limited_top_speed(vehicle, low, high, power_limit_W, TOP_SPEED_BISECTIONS)
     for _ in range(TOP_SPEED_BISECTIONS):
         middle = 0.5 * (low + high)
         holds = _steady_lateral(vehicle, np.array([middle]), power_limit_W, compiled, iterations=1)

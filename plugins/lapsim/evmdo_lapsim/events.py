@@ -21,7 +21,7 @@ from evmdo.contracts import (
     default_competition,
 )
 
-from . import kernel, scoring
+from . import kernel, kernel_lap, scoring
 from .energy import JOULE_PER_WH, SegmentEnergy, joined, segment_energy as reference_segment_energy, tail
 from .envelope import Performance
 from .parameters import read_yaml
@@ -70,14 +70,21 @@ class Run:
     profile: SpeedProfile
     energy: SegmentEnergy
     auxiliary_power_W: float = 0.0
+    kernel_arrays: tuple | None = None   # the compiled kernel's own output (``kernel.solve_run``), when it solved the run
 
     @cached_property
     def time_s(self) -> float:
+        if self.kernel_arrays is not None:
+            return float(self.kernel_arrays[5][kernel_lap.TOTAL_TIME])
         return float(self.energy.time_s.sum())
 
     @cached_property
     def _totals_Wh(self) -> tuple[float, float, float]:
         """Battery out, battery in and drag of the run, Wh (summed once: the endurance reads them per lap)."""
+        if self.kernel_arrays is not None:
+            totals = self.kernel_arrays[5]
+            return (float(totals[kernel_lap.TOTAL_OUT_J]) / JOULE_PER_WH, float(totals[kernel_lap.TOTAL_IN_J]) / JOULE_PER_WH,
+                    float(totals[kernel_lap.TOTAL_DRAG_J]) / JOULE_PER_WH)
         return (self.energy.total_Wh("battery_out_J"), self.energy.total_Wh("battery_in_J"), self.energy.total_Wh("drag_J"))
 
     def auxiliary_Wh(self) -> float:
@@ -115,9 +122,32 @@ def regeneration_cap_W(performance: Performance) -> float:
     return vehicle.battery.charge_power_W
 
 
+def _compiled_run(performance: Performance, lengths: np.ndarray, curvature: np.ndarray, start_speed_mps: float,
+                  closed: bool, merge: Run | None) -> Run:
+    """One run solved by the kernel in a single call (``kernel_lap.solve``); the same Run as the reference's."""
+    solved = kernel.solve_run(performance, lengths, curvature, start_speed_mps, closed, regeneration_cap_W(performance),
+                              None if merge is None else merge.kernel_arrays)
+    speeds, steady, envelope, wheels, segments, _ = solved
+    wheels, rows = wheels.transpose(1, 2, 0), segments.T  # [3, 4, n] and [10, n] views of the segment-major arrays
+    if merge is not None:  # the envelopes are the earlier run's, as in the reference
+        steady, envelope = merge.profile.steady_state_mps, merge.profile.braking_mps
+    vehicle = performance.vehicle
+    energy = SegmentEnergy(time_s=rows[kernel_lap.TIME], ax_mps2=rows[kernel_lap.AX], ay_mps2=rows[kernel_lap.AY],
+                           wheel_force_N=wheels[0], motor_torque_Nm=wheels[1], motor_speed_rpm=wheels[2],
+                           battery_out_J=rows[kernel_lap.OUT_J], battery_in_J=rows[kernel_lap.IN_J],
+                           drag_J=rows[kernel_lap.DRAG_J], rolling_J=rows[kernel_lap.ROLLING_J],
+                           friction_brake_J=rows[kernel_lap.FRICTION_J],
+                           pack_loss_J=rows[kernel_lap.PACK_J] if vehicle.voltage_dependent else None)
+    return Run(lengths_m=lengths, curvature_1pm=curvature,
+               profile=SpeedProfile(speed_mps=speeds, steady_state_mps=steady, braking_mps=envelope), energy=energy,
+               auxiliary_power_W=vehicle.auxiliary_power_W, kernel_arrays=solved)
+
+
 def solve_run(performance: Performance, track, start_speed_mps: float, closed: bool, merge: Run | None = None) -> Run:
-    lengths = np.asarray(track.segment_length_m, dtype=float)
-    curvature = np.asarray(track.curvature_1pm, dtype=float)
+    lengths = np.ascontiguousarray(track.segment_length_m, dtype=float)
+    curvature = np.ascontiguousarray(track.curvature_1pm, dtype=float)
+    if performance.compiled and (merge is None or merge.kernel_arrays is not None):
+        return _compiled_run(performance, lengths, curvature, float(start_speed_mps), closed, merge)
     profile = speed_profile(performance, lengths, curvature, start_speed_mps, closed, merge.profile if merge else None)
     cap = regeneration_cap_W(performance)
     vehicle = performance.vehicle

@@ -2,24 +2,34 @@
 
 The kernel is on by default; ``EVMDO_LAPSIM_KERNEL=reference`` (or ``LapSim(kernel=False)``)
 selects the vectorised numpy/Python reference, which stays the specification the kernel is
-tested against (``plugins/lapsim/tests/test_kernel.py``). Without numba, or with
-``NUMBA_DISABLE_JIT=1``, the kernel runs as plain Python: right, but slow.
+tested against (``plugins/lapsim/tests/test_lapsim_kernel.py``). Without numba the reference
+runs, after one :class:`KernelUnavailableWarning`; ``NUMBA_DISABLE_JIT=1`` (debugging) runs
+the kernel as plain Python: right, but slow.
 """
 
 from __future__ import annotations
 
 import os
+import warnings
 
 import numpy as np
 
-from . import kernel_physics as kp, kernel_runs, kernel_tables
+from . import kernel_lap, kernel_physics as kp, kernel_runs, kernel_tables
 from .energy import SegmentEnergy
 from .jit import AVAILABLE
 from .motor import MINIMUM_EFFICIENCY, RPM_PER_RADPS
 from .vehicle import VehicleModel
 
-__all__ = ["AVAILABLE", "default_enabled", "vehicle_parameters", "acceleration_grids", "steady_lateral",
-           "braking_envelope", "forward_sweep", "segment_energy"]
+__all__ = ["AVAILABLE", "KernelUnavailableWarning", "default_enabled", "enabled", "vehicle_parameters",
+           "acceleration_grids", "steady_lateral", "power_limited_top_speed", "braking_envelope", "forward_sweep",
+           "segment_energy", "solve_run"]
+
+
+class KernelUnavailableWarning(RuntimeWarning):
+    """The compiled kernel was asked for but numba is not importable: the numpy reference runs instead."""
+
+
+_warned_unavailable = False
 
 
 def default_enabled() -> bool:
@@ -27,8 +37,25 @@ def default_enabled() -> bool:
     return os.environ.get("EVMDO_LAPSIM_KERNEL", "compiled").strip().lower() != "reference"
 
 
-def vehicle_parameters(vehicle: VehicleModel):
-    """The vehicle as the kernel takes it, (p, arrays), built once per vehicle and kept on it."""
+def enabled(requested: bool | None = None) -> bool:
+    """Whether the kernel runs: as ``requested`` (None: :func:`default_enabled`) and numba importable.
+
+    Without numba the kernel would run as plain Python, about a hundred times slower than the
+    numpy reference, so the reference runs instead, after one warning per process.
+    """
+    global _warned_unavailable
+    wanted = default_enabled() if requested is None else bool(requested)
+    if wanted and not AVAILABLE:
+        if not _warned_unavailable:
+            _warned_unavailable = True
+            warnings.warn("numba is not importable: the lap simulation runs its numpy reference path (same results, "
+                          "several times slower); install numba for the compiled kernel", KernelUnavailableWarning, stacklevel=3)
+        return False
+    return wanted
+
+
+def vehicle_parameters(vehicle: VehicleModel) -> np.ndarray:
+    """The vehicle as the kernel takes it, one float vector (see ``kernel_physics``), built once per vehicle and kept on it."""
     cached = vehicle.__dict__.get("_kernel_parameters")
     if cached is not None:
         return cached
@@ -54,27 +81,48 @@ def vehicle_parameters(vehicle: VehicleModel):
     p[[kp.DRIVE_FORCE_F, kp.DRIVE_FORCE_R, kp.REGEN_FORCE_F, kp.REGEN_FORCE_R]] = (
         ratio_f * efficiency_f / radius, ratio_r * efficiency_r / radius,
         ratio_f * (1.0 / efficiency_f) / radius, ratio_r * (1.0 / efficiency_r) / radius)
+    p[[kp.TORQUE_DRIVE_F, kp.TORQUE_DRIVE_R, kp.TORQUE_REGEN_F, kp.TORQUE_REGEN_R]] = (
+        1.0 / p[[kp.DRIVE_FORCE_F, kp.DRIVE_FORCE_R, kp.REGEN_FORCE_F, kp.REGEN_FORCE_R]])
+    mass, cog_z = vehicle.mass_kg, vehicle.masses.cog_m[2]
+    p[[kp.INV_TORQUE_STEP, kp.INV_MAP_SPEED_STEP, kp.PITCH_PER_AX, kp.ROLL_PER_AY, kp.FRONT_LATERAL, kp.REAR_LATERAL]] = (
+        1.0 / torque_step, 1.0 / speed_step, mass * cog_z / wheel_base, mass * cog_z / c.track_m,
+        (wheel_base - a) / wheel_base, a / wheel_base)
+    p[[kp.CHAIN_F, kp.CHAIN_R]] = (c.inverter_efficiency * efficiency_f, c.inverter_efficiency * efficiency_r)
     aero = vehicle.aero
-    arrays = tuple(np.ascontiguousarray(values, dtype=float) for values in (
+    tables = [np.ravel(np.asarray(values, dtype=float)) for values in (
         aero.speed_mps, aero.downforce_area_m2, aero.drag_area_m2, aero.front_share,
-        motor.curve_speed_rpm, motor.curve_torque_Nm)) + (np.ascontiguousarray(grid, dtype=float),)
-    object.__setattr__(vehicle, "_kernel_parameters", (p, arrays))
-    return p, arrays
+        motor.curve_speed_rpm, motor.curve_torque_Nm, grid)]
+    p[kp.AERO_AT], p[kp.AERO_COUNT] = kp.PARAMETER_COUNT, tables[0].size
+    p[kp.CURVE_AT], p[kp.CURVE_COUNT] = p[kp.AERO_AT] + 4 * tables[0].size, tables[4].size
+    p[kp.GRID_AT], (p[kp.GRID_ROWS], p[kp.GRID_COLUMNS]) = p[kp.CURVE_AT] + 2 * tables[4].size, np.shape(grid)
+    knots = tables[4]
+    buckets = kp.HINT_BUCKETS_PER_KNOT * knots.size
+    span = float(knots[-1] - knots[0]) if knots.size > 1 else 1.0
+    starts = knots[0] + np.arange(buckets) * (span / buckets)
+    hints = np.clip(np.searchsorted(knots, starts, side="right") - 1, 0, max(knots.size - 2, 0)).astype(float)
+    p[kp.HINT_AT], p[kp.HINT_COUNT], p[kp.HINT_PER_RPM] = p[kp.GRID_AT] + grid.size, buckets, buckets / span
+    flat = np.concatenate([p, *tables, hints])
+    object.__setattr__(vehicle, "_kernel_parameters", flat)
+    return flat
 
 
 def acceleration_grids(vehicle: VehicleModel, speeds: np.ndarray, lateral: np.ndarray, power_limit_W: float,
                        with_brake: bool) -> tuple[np.ndarray, np.ndarray | None]:
     """Driving and (optionally) braking acceleration on the grid, each [speeds, lateral]."""
-    p, arrays = vehicle_parameters(vehicle)
-    drive, brake = kernel_tables.acceleration_grids(p, arrays, np.asarray(speeds, dtype=float),
+    drive, brake = kernel_tables.acceleration_grids(vehicle_parameters(vehicle), np.asarray(speeds, dtype=float),
                                                     np.asarray(lateral, dtype=float), float(power_limit_W), with_brake)
     return drive, (brake if with_brake else None)
 
 
 def steady_lateral(vehicle: VehicleModel, speeds: np.ndarray, power_limit_W: float, iterations: int = kp.STEADY_ITERATIONS):
     """Steady lateral capability at each speed, m/s^2 (-1 where a straight fails)."""
-    p, arrays = vehicle_parameters(vehicle)
-    return kernel_tables.steady_lateral_grid(p, arrays, np.asarray(speeds, dtype=float), float(power_limit_W), iterations)
+    return kernel_tables.steady_lateral_grid(vehicle_parameters(vehicle), np.asarray(speeds, dtype=float), float(power_limit_W), iterations)
+
+
+def power_limited_top_speed(vehicle: VehicleModel, low: float, high: float, power_limit_W: float, bisections: int) -> float:
+    """``envelope._power_limited_top_speed`` in one compiled call."""
+    return float(kernel_tables.power_limited_top_speed(vehicle_parameters(vehicle), float(low), float(high),
+                                                       float(power_limit_W), bisections))
 
 
 def _inverse_steps(table):
@@ -104,12 +152,45 @@ def forward_sweep(drive, lengths: np.ndarray, curvatures: np.ndarray, envelope: 
 def segment_energy(vehicle: VehicleModel, speeds_mps: np.ndarray, lengths_m: np.ndarray, curvature_1pm: np.ndarray,
                    charge_power_W: float) -> SegmentEnergy:
     """The kernel's :func:`energy.segment_energy`."""
-    p, arrays = vehicle_parameters(vehicle)
+    p = vehicle_parameters(vehicle)
     count = lengths_m.size
-    per_wheel, per_segment = np.empty((3, 4, count)), np.empty((9, count))
-    kernel_runs.segment_energy(p, arrays, np.ascontiguousarray(speeds_mps, dtype=float), np.ascontiguousarray(lengths_m, dtype=float),
-                               np.ascontiguousarray(curvature_1pm, dtype=float), float(charge_power_W), per_wheel, per_segment)
-    time, ax, ay, out_J, in_J, drag_J, rolling_J, friction_J, _ = per_segment
+    wheels, rows = np.empty((count, 3, 4)), np.empty((count, 9))
+    kernel_runs.segment_energy(p, np.ascontiguousarray(speeds_mps, dtype=float), np.ascontiguousarray(lengths_m, dtype=float),
+                               np.ascontiguousarray(curvature_1pm, dtype=float), float(charge_power_W), wheels, rows, count)
+    per_wheel, (time, ax, ay, out_J, in_J, drag_J, rolling_J, friction_J, _) = wheels.transpose(1, 2, 0), rows.T
     return SegmentEnergy(time_s=time, ax_mps2=ax, ay_mps2=ay, wheel_force_N=per_wheel[0], motor_torque_Nm=per_wheel[1],
                          motor_speed_rpm=per_wheel[2], battery_out_J=out_J, battery_in_J=in_J, drag_J=drag_J,
                          rolling_J=rolling_J, friction_brake_J=friction_J)
+
+_NO_MERGE = (np.zeros(1), np.zeros(1), np.zeros(1), np.zeros((0, 3, 4)), np.zeros((0, kernel_lap.SEGMENT_ROWS)))
+
+
+def _steady_arrays(steady) -> tuple[np.ndarray, np.ndarray]:
+    """``SteadyStateLimits.max_speed``'s interpolation table (curvature capability, 1/v^2), kept on it."""
+    cached = steady.__dict__.get("_kernel_arrays")
+    if cached is None:
+        speed = steady.speed_mps[1:]
+        capability = np.minimum.accumulate(steady.lateral_capability_mps2[1:] / speed**2)
+        cached = (np.ascontiguousarray(capability[::-1]), np.ascontiguousarray((1.0 / speed**2)[::-1]))
+        object.__setattr__(steady, "_kernel_arrays", cached)
+    return cached
+
+
+def solve_run(performance, lengths: np.ndarray, curvature: np.ndarray, start_speed_mps: float, closed: bool,
+              charge_power_W: float, merge=None):
+    """``kernel_lap.solve`` on a performance: (speeds, caps, envelope, per-wheel, per-segment, totals).
+
+    ``merge`` is the earlier run's own tuple (``Run.kernel_arrays``).
+    """
+    vehicle = performance.vehicle
+    capability, inverse_square = _steady_arrays(performance.steady)
+    steps = (1.0 / performance.drive.speed_step_mps, 1.0 / performance.brake.speed_step_mps)
+    lateral_steps = (1.0 / performance.drive.lateral_step_mps2, 1.0 / performance.brake.lateral_step_mps2)
+    sag = np.array([vehicle.pack_open_circuit_V, vehicle.pack_resistance_ohm, vehicle.auxiliary_power_W,
+                    vehicle.chassis.inverter_efficiency, 1.0 if vehicle.voltage_dependent else 0.0])
+    merge_speed, merge_steady, merge_braking, merge_wheels, merge_segments = (
+        _NO_MERGE if merge is None else (merge[0], merge[1], merge[2], merge[3], merge[4]))
+    return kernel_lap.solve(vehicle_parameters(vehicle), performance.drive.table, performance.brake.table, steps,
+                            lateral_steps, capability, inverse_square, float(performance.steady.top_speed_mps), lengths,
+                            curvature, float(start_speed_mps), bool(closed), float(charge_power_W), merge_speed,
+                            merge_steady, merge_braking, merge_wheels, merge_segments, merge is not None, sag)

@@ -74,9 +74,12 @@ def forward_sweep(table, inv_dv, inv_da, lengths, curvatures, envelope, start_sp
 
 
 @njit(inline=True)
-def water_fill(demand, limits, out):
-    """Share ``demand`` over four wheels as equally as their ``limits`` allow (into ``out``)."""
+def water_fill(demand, limits):
+    """Share ``demand`` over four wheels as equally as their ``limits`` (a 4-tuple) allow."""
     a, b, c, d = limits[0], limits[1], limits[2], limits[3]
+    level = demand / 4
+    if level <= min(min(a, b), min(c, d)):  # the common case, no wheel at its limit: the sort's first step
+        return level, level, level, level
     if a > b:  # a five-comparison sorting network: no allocation per segment
         a, b = b, a
     if c > d:
@@ -96,22 +99,19 @@ def water_fill(demand, limits, out):
     if level == math.inf:
         total = limits[0] + limits[1] + limits[2] + limits[3]
         share = demand / total if total > 0 else 0.0
-        for w in range(4):
-            out[w] = share * limits[w]
-    else:
-        for w in range(4):
-            out[w] = min(limits[w], level)
+        return share * limits[0], share * limits[1], share * limits[2], share * limits[3]
+    return min(limits[0], level), min(limits[1], level), min(limits[2], level), min(limits[3], level)
 
 
 @njit(inline=True)
-def _capped_regeneration(p, arrays, state, v, forces, recovered, charge_power):
+def _capped_regeneration(p, state, v, forces, recovered, charge_power):
     """Scale on the regenerating forces so the recovered power meets the cap (secant); (scale, recovered)."""
     target = charge_power * (1.0 - 1e-9)
     scale_old, recovered_old = 1.0, recovered
     scale = target / recovered
     converged = False
     for _ in range(CHARGE_ITERATIONS):
-        recovered = -electrical_power(p, arrays, state, v, forces, scale)
+        recovered = -electrical_power(p, state, v, forces, scale)
         error = recovered - target
         if abs(error) <= 1e-7 * charge_power:
             converged = True
@@ -124,53 +124,59 @@ def _capped_regeneration(p, arrays, state, v, forces, recovered, charge_power):
         scale_old, recovered_old = scale, recovered
         scale = min(max(scale - step, 0.0), 1.0)
     if not converged:
-        recovered = -electrical_power(p, arrays, state, v, forces, scale)
+        recovered = -electrical_power(p, state, v, forces, scale)
     return scale, recovered
 
 
-@njit
-def segment_energy(p, arrays, speeds, lengths, curvature, charge_power, out4, out1):
-    """Per-segment bookkeeping into ``out4`` [3, 4, n] (force, torque, rpm) and ``out1`` [9, n].
+@njit(inline=True)
+def segment_forces(p, state, mean, ax, ay, charge_power):
+    """Wheel forces (a 4-tuple, negative regenerating), battery power and braking demand of one segment."""
+    demand = p[MASS] * ax + state[2]
+    loads = wheel_loads(p, state, ax, ay)
+    front_use, rear_use = lateral_utilisation(p, loads, ay)
+    capacity = longitudinal_capacity(p, loads, front_use, rear_use)
+    braking = max(-demand, 0.0)
+    if demand > 0:
+        forces = water_fill(demand, (min(capacity[0], state[7]), min(capacity[1], state[7]), min(capacity[2], state[8]),
+                                     min(capacity[3], state[8])))
+    else:
+        limits = (min(capacity[0], state[9]), min(capacity[1], state[9]), min(capacity[2], state[10]),
+                  min(capacity[3], state[10]))
+        regen = water_fill(min(braking, limits[0] + limits[1] + limits[2] + limits[3]), limits)
+        forces = (-regen[0], -regen[1], -regen[2], -regen[3])
+    power = electrical_power(p, state, mean, forces, 1.0)
+    if -power > charge_power:
+        scale, recovered = _capped_regeneration(p, state, mean, forces, -power, charge_power)
+        forces = (forces[0] * scale, forces[1] * scale, forces[2] * scale, forces[3] * scale)
+        power = -recovered
+    return forces, power, braking
 
-    ``out1`` rows: time, a_x, a_y, battery out J, battery in J, drag J, rolling J, friction brake J, power W.
+
+@njit
+def segment_energy(p, speeds, lengths, curvature, charge_power, wheels, rows, stop):
+    """Bookkeeping of segments [0, stop) into ``wheels`` [n, 3, 4] (force, torque, rpm per wheel) and ``rows`` [n, 9+].
+
+    Segment-major, so that each segment's results are stored side by side. ``rows`` columns:
+    time, a_x, a_y, battery out J, battery in J, drag J, rolling J, friction brake J, power W.
+    The loop body is written out here: an inlined helper taking the arrays would pay reference
+    counting on each of them per segment.
     """
-    loads, capacity, limits, forces = np.empty(4), np.empty(4), np.empty(4), np.empty(4)
-    for s in range(lengths.size):
+    for s in range(stop):
         start, end = speeds[s], speeds[s + 1]
         mean = 0.5 * (start + end)
         time = lengths[s] / mean if mean > 0 else math.inf
         ax = (end * end - start * start) / (2.0 * lengths[s])
         ay = mean * mean * curvature[s]
-        state = speed_state(p, arrays, mean)
-        demand = p[MASS] * ax + state[2]
-        wheel_loads(p, state, ax, ay, loads)
-        front_use, rear_use = lateral_utilisation(p, loads, ay)
-        longitudinal_capacity(p, loads, front_use, rear_use, capacity)
-        braking = max(-demand, 0.0)
-        if demand > 0:
-            for w in range(4):
-                limits[w] = min(capacity[w], state[7] if w < 2 else state[8])
-            water_fill(demand, limits, forces)
-        else:
-            for w in range(4):
-                limits[w] = min(capacity[w], state[9] if w < 2 else state[10])
-            water_fill(min(braking, limits[0] + limits[1] + limits[2] + limits[3]), limits, forces)
-            for w in range(4):
-                forces[w] = -forces[w]
-        power = electrical_power(p, arrays, state, mean, forces, 1.0)
-        if -power > charge_power:
-            scale, recovered = _capped_regeneration(p, arrays, state, mean, forces, -power, charge_power)
-            for w in range(4):
-                forces[w] *= scale
-            power = -recovered
+        state = speed_state(p, mean)
+        forces, power, braking = segment_forces(p, state, mean, ax, ay, charge_power)
         regenerated = 0.0
         for w in range(4):
             axle = 0 if w < 2 else 1
-            out4[0, w, s] = forces[w]
-            out4[1, w, s] = forces[w] / torque_per_force(p, axle, forces[w] < 0)
-            out4[2, w, s] = state[5 + axle]
+            wheels[s, 0, w] = forces[w]
+            wheels[s, 1, w] = forces[w] * torque_per_force(p, axle, forces[w] < 0)
+            wheels[s, 2, w] = state[5 + axle]
             regenerated += max(-forces[w], 0.0)
-        out1[0, s], out1[1, s], out1[2, s] = time, ax, ay
-        out1[3, s], out1[4, s] = max(power, 0.0) * time, max(-power, 0.0) * time
-        out1[5, s], out1[6, s] = state[3] * lengths[s], state[4] * lengths[s]
-        out1[7, s], out1[8, s] = (braking - regenerated) * lengths[s], power
+        rows[s, 0], rows[s, 1], rows[s, 2] = time, ax, ay
+        rows[s, 3], rows[s, 4] = max(power, 0.0) * time, max(-power, 0.0) * time
+        rows[s, 5], rows[s, 6] = state[3] * lengths[s], state[4] * lengths[s]
+        rows[s, 7], rows[s, 8] = (braking - regenerated) * lengths[s], power

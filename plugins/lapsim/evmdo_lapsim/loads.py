@@ -18,6 +18,7 @@ import numpy as np
 
 from evmdo.contracts import EventLoads
 
+from . import kernel_lap as kl
 from .energy import JOULE_PER_WH
 from .motor import RPM_PER_RADPS
 from .vehicle import VehicleModel
@@ -57,7 +58,9 @@ def chain_losses_W(vehicle: VehicleModel, run) -> tuple[np.ndarray, np.ndarray, 
 
 
 def run_loads(vehicle: VehicleModel, run) -> RunLoads:
-    """The loads of one solved :class:`events.Run`."""
+    """The loads of one solved :class:`events.Run` (summed by the kernel when it solved the run)."""
+    if getattr(run, "kernel_arrays", None) is not None:
+        return _kernel_loads(run.kernel_arrays[5])
     energy, time = run.energy, run.energy.time_s
     finite = np.isfinite(time) & (time > 0)
     motor, inverter, gear, battery = (values[finite] for values in chain_losses_W(vehicle, run))
@@ -72,6 +75,16 @@ def run_loads(vehicle: VehicleModel, run) -> RunLoads:
         power_squared_time=float(power**2 @ time), peak_power_W=float(power.max(initial=run.auxiliary_power_W)),
         peak_losses_W=float(heat.max(initial=0.0)),
         pack_J=0.0 if energy.pack_loss_J is None else float(energy.pack_loss_J[finite].sum()))
+
+
+def _kernel_loads(totals: np.ndarray) -> RunLoads:
+    """:class:`RunLoads` from ``kernel_lap._totals`` (the same sums, in one compiled pass)."""
+    values = totals.tolist()
+    return RunLoads(duration_s=values[kl.DURATION], distance_m=values[kl.DISTANCE], motor_J=values[kl.MOTOR_J],
+                    inverter_J=values[kl.INVERTER_J], gear_J=values[kl.GEAR_J], friction_brake_J=values[kl.FRICTION_TOTAL_J],
+                    regenerated_J=values[kl.REGENERATED_J], auxiliary_J=values[kl.AUXILIARY_J],
+                    power_squared_time=values[kl.POWER_SQUARED_TIME], peak_power_W=values[kl.PEAK_POWER],
+                    peak_losses_W=values[kl.PEAK_LOSSES], pack_J=values[kl.PACK_TOTAL_J])
 
 
 def event_loads(parts: Sequence[tuple[RunLoads, int]]) -> EventLoads:

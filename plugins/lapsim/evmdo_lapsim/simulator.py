@@ -26,7 +26,7 @@ from evmdo.subsystem import ANY_ROLE, LapSimulator
 
 from . import courses, events as ev
 from .envelope import Performance, performance
-from .kernel import default_enabled
+from .kernel import enabled as kernel_enabled
 from .loads import event_loads, run_loads
 from .parameters import chassis_parameters, read_yaml
 from .vehicle import VehicleModel, at_power_limit, build_vehicle
@@ -74,10 +74,13 @@ class LapSim(LapSimulator):
 
     def __init__(self, track_loader: TrackLoader | None = None, settings: ev.EventSettings | None = None,
                  kernel: bool | None = None):
-        """``kernel``: the compiled kernel (default, unless ``EVMDO_LAPSIM_KERNEL=reference``) or the numpy reference."""
+        """``kernel``: the compiled kernel (default, unless ``EVMDO_LAPSIM_KERNEL=reference``) or the numpy reference.
+
+        Without numba the numpy reference runs either way (one warning per process).
+        """
         self._load_track = track_loader or _default_track_loader
         self.settings = settings or ev.event_settings()
-        self.compiled = default_enabled() if kernel is None else bool(kernel)
+        self.compiled = kernel_enabled(kernel)
         self._tracks: dict[tuple[str, Any], Any] = {}
 
     def track(self, event: str, competition: Competition | None = None):
