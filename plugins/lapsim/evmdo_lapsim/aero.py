@@ -97,24 +97,26 @@ def solve_aero_table(aero_map: AeroMap, chassis: ChassisParameters, speed_mps: n
     rate_rear = axle_heave_rate(chassis.heave_spring_stiffness_rear_Npm, chassis.heave_motion_ratio_rear)
     q = 0.5 * aero_map.air_density_kgpm3 * speed_mps**2
     iterations = 1 if lift.shape[1] == lift.shape[2] == share.shape[1] == share.shape[2] == 1 else FIXED_POINT_ITERATIONS
-    if compiled and iterations > 1:
-        from .kernel_aero import ride_heights
+    if compiled and lift.shape == drag.shape == share.shape:
+        from .kernel_aero import aero_table
 
-        front, rear = ride_heights(*(np.ascontiguousarray(axis, dtype=float) for axis in axes), lift, share,
-                                   np.ascontiguousarray(speed_mps, dtype=float), q, float(aero_map.static_ride_height_front_mm),
-                                   float(aero_map.static_ride_height_rear_mm), rate_front, rate_rear, float(added_front),
-                                   float(added_lift), iterations, FIXED_POINT_TOLERANCE_MM)
+        flat = np.concatenate([np.ravel(np.asarray(values, dtype=float)) for values in (*axes, lift, drag, share)])
+        front, rear, map_lift, map_drag, front_share = aero_table(
+            flat, lift.shape, np.ascontiguousarray(speed_mps, dtype=float), q, float(aero_map.static_ride_height_front_mm),
+            float(aero_map.static_ride_height_rear_mm), rate_front, rate_rear, float(added_front), float(added_lift),
+            iterations, FIXED_POINT_TOLERANCE_MM)
     else:
         front, rear = _ride_heights(aero_map, axes, lift, share, speed_mps, q, rate_front, rate_rear, added_front,
                                     added_lift, iterations)
-    map_lift = interpolate_map(lift, axes, speed_mps, front, rear)
+        map_lift = interpolate_map(lift, axes, speed_mps, front, rear)
+        front_share = interpolate_map(share, axes, speed_mps, front, rear)
+        map_drag = interpolate_map(drag, axes, speed_mps, front, rear)
     total_lift = map_lift + added_lift
-    front_share = interpolate_map(share, axes, speed_mps, front, rear)
     if added_lift != 0.0 or added_front != 0.0:
         with np.errstate(divide="ignore", invalid="ignore"):  # no downforce at all: the share is immaterial
             front_share = np.where(total_lift != 0.0, (map_lift * front_share + added_front) / total_lift, front_share)
     return AeroTable(speed_mps=speed_mps, downforce_area_m2=total_lift,
-                     drag_area_m2=interpolate_map(drag, axes, speed_mps, front, rear) + added_drag,
+                     drag_area_m2=map_drag + added_drag,
                      front_share=front_share,
                      ride_height_front_mm=front, ride_height_rear_mm=rear, air_density_kgpm3=aero_map.air_density_kgpm3)
 

@@ -1,8 +1,11 @@
-"""Compiled ride-height <-> downforce fixed point of ``aero.solve_aero_table``.
+"""Compiled ride-height <-> downforce fixed point of ``aero.solve_aero_table``, and the converged coefficients.
 
 The same damped iteration over every grid speed at once, with the same stopping rule (the
 largest ride-height change of any speed under the tolerance), on scalars: the vectorised
-reference spends ~40 small numpy calls per iteration on a few dozen speeds.
+reference spends ~40 small numpy calls per iteration on a few dozen speeds. The map travels as
+one flat vector (three axes, then the lift, drag and share grids [speed, front, rear]) so the
+inlined helpers take a single array: helpers taking several arrays pay reference counting on
+each at every call.
 """
 
 from __future__ import annotations
@@ -10,34 +13,49 @@ from __future__ import annotations
 import numpy as np
 
 from .jit import njit
-from .kernel_physics import interp_weights
 
 
 @njit(inline=True)
-def _weights(axis, value):
-    if axis.size == 1:
+def _weights(flat, at, n, value):
+    """Lower index, upper index and fraction of ``value`` on the axis flat[at:at + n] (``aero._axis_weights``)."""
+    if n == 1:
         return 0, 0, 0.0
-    i, fraction = interp_weights(value, axis)
-    return i, i + 1, fraction
+    value = min(max(value, flat[at]), flat[at + n - 1])
+    i = 0  # searchsorted(axis, value, "left") - 1, clipped to [0, n - 2]
+    while i < n - 1 and flat[at + i] < value:
+        i += 1
+    i = min(max(i - 1, 0), n - 2)
+    return i, i + 1, (value - flat[at + i]) / (flat[at + i + 1] - flat[at + i])
 
 
 @njit(inline=True)
-def trilinear(grid, si, si1, sf, front_axis, front, rear_axis, rear):
-    """One coefficient grid [speed, front, rear] at a speed (given by its weights) and two ride heights."""
-    fi, fi1, ff = _weights(front_axis, front)
-    ri, ri1, rf = _weights(rear_axis, rear)
+def _trilinear(flat, grid_at, shape, speed_weights, front_weights, rear_weights):
+    """One coefficient grid [speed, front, rear] at the given axis weights (corners summed as the reference)."""
+    si, si1, sf = speed_weights
+    fi, fi1, ff = front_weights
+    ri, ri1, rf = rear_weights
+    front_count, rear_count = shape[1], shape[2]
     total = 0.0
     for ii, wi in ((si, 1.0 - sf), (si1, sf)):
         for jj, wj in ((fi, 1.0 - ff), (fi1, ff)):
             for kk, wk in ((ri, 1.0 - rf), (ri1, rf)):
-                total += wi * wj * wk * grid[ii, jj, kk]
+                total += wi * wj * wk * flat[grid_at + (ii * front_count + jj) * rear_count + kk]
     return total
 
 
 @njit
-def ride_heights(speed_axis, front_axis, rear_axis, lift, share, speeds, q, static_front, static_rear, rate_front,
-                 rate_rear, added_front, added_lift, iterations, tolerance):
-    """Front and rear ride heights, mm, at each of ``speeds`` (damped fixed point, as the reference)."""
+def aero_table(flat, shape, speeds, q, static_front, static_rear, rate_front, rate_rear, added_front, added_lift,
+               iterations, tolerance):
+    """Ride heights (mm) and the map's lift, drag and front share at them, at each of ``speeds``.
+
+    ``flat``: speed, front and rear axes then the lift, drag and share grids, ``shape`` their
+    (speed, front, rear) sizes. Damped fixed point as the reference.
+    """
+    speed_count, front_count, rear_count = shape
+    front_at, rear_at = speed_count, speed_count + front_count
+    size = speed_count * front_count * rear_count
+    lift_at = rear_at + rear_count
+    drag_at, share_at = lift_at + size, lift_at + 2 * size
     count = speeds.size
     front, rear = np.full(count, static_front), np.full(count, static_rear)
     new_front, new_rear = np.empty(count), np.empty(count)
@@ -45,9 +63,10 @@ def ride_heights(speed_axis, front_axis, rear_axis, lift, share, speeds, q, stat
     for _ in range(iterations):
         change = 0.0
         for s in range(count):
-            si, si1, sf = _weights(speed_axis, speeds[s])
-            downforce = q[s] * trilinear(lift, si, si1, sf, front_axis, front[s], rear_axis, rear[s])
-            front_share = trilinear(share, si, si1, sf, front_axis, front[s], rear_axis, rear[s])
+            at_speed = _weights(flat, 0, speed_count, speeds[s])
+            at_front, at_rear = _weights(flat, front_at, front_count, front[s]), _weights(flat, rear_at, rear_count, rear[s])
+            downforce = q[s] * _trilinear(flat, lift_at, shape, at_speed, at_front, at_rear)
+            front_share = _trilinear(flat, share_at, shape, at_speed, at_front, at_rear)
             new_front[s] = (static_front - 1000.0 * downforce * front_share / rate_front
                             - 1000.0 * q[s] * added_front / rate_front)
             new_rear[s] = (static_rear - 1000.0 * downforce * (1 - front_share) / rate_rear
@@ -58,4 +77,11 @@ def ride_heights(speed_axis, front_axis, rear_axis, lift, share, speeds, q, stat
             rear[s] += damping * (new_rear[s] - rear[s])
         if change < tolerance:
             break
-    return front, rear
+    lift, drag, share = np.empty(count), np.empty(count), np.empty(count)
+    for s in range(count):
+        at_speed = _weights(flat, 0, speed_count, speeds[s])
+        at_front, at_rear = _weights(flat, front_at, front_count, front[s]), _weights(flat, rear_at, rear_count, rear[s])
+        lift[s] = _trilinear(flat, lift_at, shape, at_speed, at_front, at_rear)
+        drag[s] = _trilinear(flat, drag_at, shape, at_speed, at_front, at_rear)
+        share[s] = _trilinear(flat, share_at, shape, at_speed, at_front, at_rear)
+    return front, rear, lift, drag, share

@@ -70,8 +70,17 @@ def added_loss_W(motor: MotorModel, ratio: float, speed_rpm: np.ndarray) -> np.n
 
 
 def efficiency_at(motor: MotorModel, ratio: float, torque_Nm: np.ndarray, speed_rpm: np.ndarray,
-                  efficiency: np.ndarray) -> np.ndarray:
-    """Efficiencies ``efficiency`` [torque, speed] of the reference map with the added loss: P / (P + L + dL)."""
+                  efficiency: np.ndarray, compiled: bool = False) -> np.ndarray:
+    """Efficiencies ``efficiency`` [torque, speed] of the reference map with the added loss: P / (P + L + dL).
+
+    ``compiled``: the same arithmetic node by node in the kernel (``kernel_motor``), same values.
+    """
+    if compiled:
+        from .kernel_motor import moved_efficiency
+
+        return moved_efficiency(np.ascontiguousarray(np.abs(torque_Nm), dtype=float),
+                                np.ascontiguousarray(np.asarray(speed_rpm, dtype=float) / RPM_PER_RADPS),
+                                np.ascontiguousarray(efficiency, dtype=float), added_loss_W(motor, ratio, speed_rpm))
     shaft_W = np.abs(torque_Nm)[:, None] * (np.asarray(speed_rpm)[None, :] / RPM_PER_RADPS)
     running = (shaft_W > 0.0) & (efficiency > 0.0)
     safe = np.where(running, efficiency, 1.0)
@@ -79,11 +88,12 @@ def efficiency_at(motor: MotorModel, ratio: float, torque_Nm: np.ndarray, speed_
     return np.where(running, shaft_W / np.where(running, shaft_W + losses_W, 1.0), efficiency)
 
 
-def motor_at_voltage(motor: MotorModel, dc_voltage_V: float) -> MotorModel:
+def motor_at_voltage(motor: MotorModel, dc_voltage_V: float, compiled: bool = False) -> MotorModel:
     """``motor`` fed at ``dc_voltage_V``: itself at or above its reference voltage, else scaled as above.
 
     The kernel's uniform efficiency grid is moved directly (the field-weakening onset falls
-    between the map's columns; moving the coarse map first would smear it).
+    between the map's columns; moving the coarse map first would smear it), by the kernel when
+    ``compiled``.
     """
     if not math.isfinite(dc_voltage_V) or dc_voltage_V <= 0.0:
         raise ValueError(f"DC-link voltage must be positive and finite, got {dc_voltage_V}")
@@ -96,5 +106,6 @@ def motor_at_voltage(motor: MotorModel, dc_voltage_V: float) -> MotorModel:
     moved = dataclasses.replace(
         motor, curve_speed_rpm=curve_speed, curve_torque_Nm=curve_torque, dc_voltage_V=float(dc_voltage_V),
         map_efficiency=efficiency_at(motor, ratio, motor.map_torque_Nm, motor.map_speed_rpm, motor.map_efficiency))
-    object.__setattr__(moved, "_uniform", (efficiency_at(motor, ratio, uniform_torque, uniform_speed, grid), (torque_step, speed_step)))
+    object.__setattr__(moved, "_uniform", (efficiency_at(motor, ratio, uniform_torque, uniform_speed, grid, compiled),
+                                       (torque_step, speed_step)))
     return moved

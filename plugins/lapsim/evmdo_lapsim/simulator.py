@@ -55,12 +55,12 @@ class Prepared:
         steps = (settings.speed_step_mps, settings.lateral_step_mps2)
         auxiliary = built.auxiliary_power_W
         traction = lambda limit_W: min(limit_W - auxiliary, built.battery.discharge_power_W)  # noqa: E731 - as envelope.performance
-        self.vehicle: VehicleModel = at_power_limit(built, traction(assembly.powertrain.power_limit_W))
+        self.vehicle: VehicleModel = at_power_limit(built, traction(assembly.powertrain.power_limit_W), compiled)
         self.events: Performance = performance(self.vehicle, assembly.powertrain.power_limit_W - auxiliary, *steps,
                                                compiled=compiled)
         endurance_limit = assembly.powertrain.endurance_power_limit_W
         self.endurance: Performance = (self.events if endurance_limit == assembly.powertrain.power_limit_W
-                                       else performance(at_power_limit(built, traction(endurance_limit)), endurance_limit - auxiliary,
+                                       else performance(at_power_limit(built, traction(endurance_limit), compiled), endurance_limit - auxiliary,
                                                         *steps, brake=self.events.brake, compiled=compiled))
 
 

@@ -84,19 +84,20 @@ class VehicleModel:
         return np.asarray(speed_mps) / self.chassis.wheel_loaded_radius_m * self.gear_ratio[axle] * RPM_PER_RADPS
 
 
-def at_power_limit(vehicle: VehicleModel, traction_power_W: float) -> VehicleModel:
+def at_power_limit(vehicle: VehicleModel, traction_power_W: float, compiled: bool = False) -> VehicleModel:
     """The vehicle with its motor tables at the DC-link voltage of full-throttle ``traction_power_W``.
 
     The tables are built once per power limit (the forward and backward passes read them), so the
     voltage is the one under the largest load the run allows: exact where the power limit binds,
     which above base speed (the only region where the voltage changes the motor) it does at full
     throttle. The per-segment current and its I^2 R loss are booked in ``sag.with_pack_losses``.
+    ``compiled`` moves the efficiency map with the kernel (the same values).
     """
     if not vehicle.voltage_dependent:
         return vehicle
     terminal_W = traction_power_W + vehicle.auxiliary_power_W
     voltage = float(dc_link_voltage_V(terminal_W, vehicle.pack_open_circuit_V, vehicle.pack_resistance_ohm))
-    return replace(vehicle, motor=motor_at_voltage(vehicle.motor, voltage))
+    return replace(vehicle, motor=motor_at_voltage(vehicle.motor, voltage, compiled))
 
 
 def _required(assembly: VehicleAssembly, role: str, attribute: str):

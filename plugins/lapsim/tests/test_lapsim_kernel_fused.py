@@ -95,3 +95,15 @@ def test_without_numba_the_reference_runs_after_one_warning():
     assert flags == [False, False]
     warned = [line for line in done.stderr.splitlines() if "KernelUnavailableWarning" in line]
     assert len(warned) == 1 and "numba is not importable" in warned[0]
+
+
+@pytest.mark.parametrize("voltage", [300.0, 450.0, 599.0])
+def test_compiled_motor_map_move_is_the_reference(voltage):
+    from evmdo_lapsim.motor import MotorModel
+    from evmdo_lapsim.motor_voltage import motor_at_voltage
+    from evmdo_lapsim.parameters import chassis_parameters
+
+    motor = MotorModel.from_parameters(chassis_parameters({}).motor)
+    fast, slow = (motor_at_voltage(motor, voltage, compiled=flag)._uniform_map() for flag in (True, False))
+    np.testing.assert_array_equal(fast[0], slow[0])
+    assert fast[1] == slow[1]
