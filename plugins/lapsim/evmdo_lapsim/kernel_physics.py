@@ -213,17 +213,22 @@ def motor_power(p, force, rpm, v, axle):
 
 
 @njit(inline=True)
-def _axle_power(p, outer, inner, rpm, v, axle):
-    power = motor_power(p, outer, rpm, v, axle)
-    return power + (power if inner == outer else motor_power(p, inner, rpm, v, axle))
-
-
-@njit(inline=True)
 def electrical_power(p, state, v, forces, scale):
     """Battery power of wheel forces ``forces * scale`` at speed v (negative regenerating), W.
 
     The two motors of an axle turn at the same speed, so equal forces (the common case: water-
-    filled or motor-limited) draw the same power: it is computed once.
+    filled or motor-limited) draw the same power: it is computed once. One call site of
+    :func:`motor_power` (a loop), so numba inlines its body once: compile time grows with the
+    number of inlined copies.
     """
-    return (_axle_power(p, forces[0] * scale, forces[1] * scale, state[5], v, 0)
-            + _axle_power(p, forces[2] * scale, forces[3] * scale, state[6], v, 1))
+    total, previous_force, previous_power = 0.0, math.nan, 0.0
+    for wheel in range(4):
+        axle = wheel >> 1
+        force = forces[wheel] * scale
+        if wheel & 1 and force == previous_force:  # the inner motor of the axle, as loaded as the outer one
+            power = previous_power
+        else:
+            power = motor_power(p, force, state[5 + axle], v, axle)
+        previous_force, previous_power = force, power
+        total += power
+    return total

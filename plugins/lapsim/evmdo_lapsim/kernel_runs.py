@@ -109,12 +109,10 @@ def _capped_regeneration(p, state, v, forces, recovered, charge_power):
     target = charge_power * (1.0 - 1e-9)
     scale_old, recovered_old = 1.0, recovered
     scale = target / recovered
-    converged = False
-    for _ in range(CHARGE_ITERATIONS):
+    for iteration in range(CHARGE_ITERATIONS + 1):  # the last pass only reports the power of the scale reached
         recovered = -electrical_power(p, state, v, forces, scale)
         error = recovered - target
-        if abs(error) <= 1e-7 * charge_power:
-            converged = True
+        if iteration == CHARGE_ITERATIONS or abs(error) <= 1e-7 * charge_power:
             break
         step = 0.0
         if scale != scale_old:
@@ -123,8 +121,6 @@ def _capped_regeneration(p, state, v, forces, recovered, charge_power):
                 step = error / slope
         scale_old, recovered_old = scale, recovered
         scale = min(max(scale - step, 0.0), 1.0)
-    if not converged:
-        recovered = -electrical_power(p, state, v, forces, scale)
     return scale, recovered
 
 

@@ -48,10 +48,9 @@ def drive_acceleration(p, state, v, ay, power_limit):
         capacity = longitudinal_capacity(p, loads, front_use, rear_use)
         forces = (min(capacity[0], front_limit), min(capacity[1], front_limit), min(capacity[2], rear_limit),
                   min(capacity[3], rear_limit))
-        if iteration == LOAD_TRANSFER_ITERATIONS - 2:
-            scale = power_scale(p, state, v, forces, power_limit, 1.0, POWER_ITERATIONS)
-        elif iteration == LOAD_TRANSFER_ITERATIONS - 1:  # loads moved with the scaled acceleration: refresh
-            scale = power_scale(p, state, v, forces, power_limit, scale, 1)
+        if iteration >= LOAD_TRANSFER_ITERATIONS - 2:  # then once more: loads moved with the scaled acceleration
+            first = iteration == LOAD_TRANSFER_ITERATIONS - 2
+            scale = power_scale(p, state, v, forces, power_limit, 1.0 if first else scale, POWER_ITERATIONS if first else 1)
         ax = ((forces[0] * scale + forces[1] * scale + forces[2] * scale + forces[3] * scale) - state[2]) / p[MASS]
     return ax
 
@@ -68,9 +67,13 @@ def brake_deceleration(p, state, ay):
     return decel
 
 
-@njit(inline=True)
-def steady_lateral(p, state, v, power_limit, iterations):
-    """Largest steady lateral acceleration at speed v; -1 where even a straight fails (bisection)."""
+@njit
+def steady_lateral(p, v, power_limit, iterations):
+    """Largest steady lateral acceleration at speed v; -1 where even a straight fails (bisection).
+
+    Not inlined: called once per grid speed, and compiled once for both of its callers.
+    """
+    state = speed_state(p, v)
     front_motor, rear_motor = state[7], state[8]
     resistance = state[2]
     motor_total = front_motor + front_motor + rear_motor + rear_motor
@@ -101,7 +104,7 @@ def steady_lateral_grid(p, speeds, power_limit, iterations):
     """``steady_lateral`` at every speed of ``speeds``."""
     out = np.empty(speeds.size)
     for i in range(speeds.size):
-        out[i] = steady_lateral(p, speed_state(p, speeds[i]), speeds[i], power_limit, iterations)
+        out[i] = steady_lateral(p, speeds[i], power_limit, iterations)
     return out
 
 
@@ -110,7 +113,7 @@ def power_limited_top_speed(p, low, high, power_limit, bisections):
     """Highest speed in [low, high] the car holds on a straight (``low`` holds, ``high`` does not)."""
     for _ in range(bisections):
         middle = 0.5 * (low + high)
-        if steady_lateral(p, speed_state(p, middle), middle, power_limit, 1) >= 0:
+        if steady_lateral(p, middle, power_limit, 1) >= 0:
             low = middle
         else:
             high = middle
