@@ -13,10 +13,8 @@ Issue 13's goal for the lap simulation's share: <= 2 ms.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import statistics
-import subprocess
 import sys
 from pathlib import Path
 
