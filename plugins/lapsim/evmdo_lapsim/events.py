@@ -220,18 +220,21 @@ def endurance(performance: Performance, track, settings: EventSettings,
     available_Wh = performance.vehicle.battery.energy_Wh
     net_Wh, time_s, used_Wh, regen_Wh, drag_Wh, laps_done, lap_energy = 0.0, 0.0, 0.0, 0.0, 0.0, 0, []
     auxiliary_Wh = 0.0
+    # two kinds of lap: their figures once, then summed lap by lap in the order driven
+    figures = {kind: (lap.net_energy_Wh(), lap.time_s, lap.drawn_Wh(), lap.auxiliary_Wh(), lap.regenerated_Wh(), lap.drag_Wh())
+               for kind, lap in ((True, standing), (False, running))}
     for is_standing in lap_sequence(laps, competition.endurance_standing_laps):
-        lap = standing if is_standing else running
-        if net_Wh + lap.net_energy_Wh() > available_Wh:
+        lap_net_Wh, lap_s, lap_drawn_Wh, lap_auxiliary_Wh, lap_regen_Wh, lap_drag_Wh = figures[is_standing]
+        if net_Wh + lap_net_Wh > available_Wh:
             break
         laps_done += 1
-        net_Wh += lap.net_energy_Wh()
-        time_s += lap.time_s
-        used_Wh += lap.drawn_Wh()
-        auxiliary_Wh += lap.auxiliary_Wh()
-        regen_Wh += lap.regenerated_Wh()
-        drag_Wh += lap.drag_Wh()
-        lap_energy.append(lap.net_energy_Wh())
+        net_Wh += lap_net_Wh
+        time_s += lap_s
+        used_Wh += lap_drawn_Wh
+        auxiliary_Wh += lap_auxiliary_Wh
+        regen_Wh += lap_regen_Wh
+        drag_Wh += lap_drag_Wh
+        lap_energy.append(lap_net_Wh)
     finished = laps_done == laps
     average = time_s / laps_done if laps_done else math.inf
     result = EnduranceResult(time_s=time_s if laps_done else math.inf, average_lap_s=average, laps_completed=laps_done,

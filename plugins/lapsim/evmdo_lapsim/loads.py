@@ -87,10 +87,19 @@ def _kernel_loads(totals: np.ndarray) -> RunLoads:
                     peak_losses_W=values[kl.PEAK_LOSSES], pack_J=values[kl.PACK_TOTAL_J])
 
 
+_SUMMED = ("duration_s", "distance_m", "motor_J", "inverter_J", "gear_J", "friction_brake_J", "regenerated_J", "auxiliary_J",
+           "power_squared_time", "pack_J")
+
+
 def event_loads(parts: Sequence[tuple[RunLoads, int]]) -> EventLoads:
     """Sum runs (each counted ``count`` times, e.g. standing and running endurance laps) into event figures."""
+    sums = dict.fromkeys(_SUMMED, 0)
+    for run, count in parts:  # per figure, the runs added in order (as a sum() over them)
+        for name in _SUMMED:
+            sums[name] = sums[name] + getattr(run, name) * count
+
     def total(name: str) -> float:
-        return float(sum(getattr(run, name) * count for run, count in parts))
+        return float(sums[name])
 
     used = [(run, count) for run, count in parts if count > 0]
     duration, distance = total("duration_s"), total("distance_m")

@@ -105,7 +105,7 @@ def motor_at_voltage(motor: MotorModel, dc_voltage_V: float, compiled: bool = Fa
     uniform_torque, uniform_speed = np.arange(grid.shape[0]) * torque_step, np.arange(grid.shape[1]) * speed_step
     moved = dataclasses.replace(
         motor, curve_speed_rpm=curve_speed, curve_torque_Nm=curve_torque, dc_voltage_V=float(dc_voltage_V),
-        map_efficiency=efficiency_at(motor, ratio, motor.map_torque_Nm, motor.map_speed_rpm, motor.map_efficiency))
+        map_efficiency=efficiency_at(motor, ratio, motor.map_torque_Nm, motor.map_speed_rpm, motor.map_efficiency, compiled))
     object.__setattr__(moved, "_uniform", (efficiency_at(motor, ratio, uniform_torque, uniform_speed, grid, compiled),
                                        (torque_step, speed_step)))
     return moved
