@@ -90,8 +90,12 @@ def _lightest_durable(load, context: DurabilityContext, lower, upper) -> np.ndar
 
 
 def fill_face_widths(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarray, context: DurabilityContext) -> None:
-    """Compute the lightest durable face widths of ``rows`` that the memo lacks."""
-    todo = rows[np.isnan(memo.fw1_in[rows])]
+    """Compute the lightest durable face widths of ``rows`` that the memo lacks.
+
+    A row counts as known once its mass is written, last: a thread that finds a row's widths but
+    not yet its mass computes it again (the same numbers) rather than waiting on the other.
+    """
+    todo = rows[np.isnan(memo.mass_kg[rows])]
     if todo.size == 0:
         return
     # at the design loading times the required safety factors: the damage constraints of model.analyse
