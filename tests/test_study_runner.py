@@ -75,3 +75,19 @@ def test_sweep_runs_one_study_per_design(manager, tmp_path):
     outcome = run_study(config, baseline, manager, tmp_path / "sweep", progress=False, workers=2)
     assert [m.name for m in outcome.members] == ["toy_study-r11", "toy_study-r14"]  # ranked: 11 beats 14
     assert (tmp_path / "sweep" / "r14" / "run.sqlite").is_file()
+
+
+def test_a_sweep_scores_its_baseline_once_for_every_member(manager, tmp_path, monkeypatch):
+    """The baseline depends on no swept design: the sweep scores it before its members fork."""
+    from evmdo.study import runner, sweep as sweep_module
+
+    calls = []
+    real = sweep_module.evaluate_baseline
+    monkeypatch.setattr(sweep_module, "evaluate_baseline", lambda *a, **k: calls.append(1) or real(*a, **k))
+    monkeypatch.setattr(runner, "evaluate_baseline", lambda *a, **k: pytest.fail("a member scored the baseline again"))
+    config, baseline = load_study(STUDY, ["budget=8"])
+    designs = {"role": "gear", "designs": [{"ratio": 11.0}, {"ratio": 14.0}, {"ratio": 12.0}]}
+    config = config.model_validate({**config.model_dump(), "sweep": designs})
+    outcome = run_study(config, baseline, manager, tmp_path / "sweep", progress=False, workers=2)
+    assert calls == [1] and not outcome.failed_members and len(outcome.members) == 3
+    assert all(m.baseline == outcome.baseline for m in outcome.members)

@@ -16,6 +16,7 @@ from pathlib import Path
 from ..atc import SystemEvaluation
 from ..cli.util import plugin_call
 from ..competition import competition_record
+from ..contracts import CompetitionResult
 from ..errors import InputError, Interrupted, RunError
 from ..optimize.nomad import OptimizerDied
 from ..plugins import EvmdoPluginManager
@@ -81,8 +82,10 @@ def _probe(executor, coordinator, x0: list[float], source: str | None) -> System
 def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager, run_dir: Path, *,
                resume: bool = False, force: bool = False, workers: int | None = None, scheduler: str | None = None,
                progress: bool = True, fixed: dict[str, dict] | None = None, source: str | None = None,
-               overwrite: bool = False, overrides: dict | None = None) -> StudyOutcome:
-    """Run one study (no sweep) into ``run_dir``; ``overrides`` (the command line's) go into its provenance."""
+               overwrite: bool = False, overrides: dict | None = None,
+               scored_baseline: tuple[dict, CompetitionResult] | None = None) -> StudyOutcome:
+    """Run one study (no sweep) into ``run_dir``; ``overrides`` (the command line's) go into its provenance;
+    ``scored_baseline`` is :func:`evaluate_baseline`'s summary and result when the caller has them (a sweep's members)."""
     session = Session.start(overrides)
     run_dir = Path(run_dir)
     simulator = manager.simulator(config.simulator)
@@ -94,7 +97,7 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
         done = finished_outcome(run_dir, config)
         if done is not None:  # nothing left to do: the recorded result, not a replay
             return done
-    baseline, baseline_result = evaluate_baseline(config, baseline_path, manager, with_result=True)
+    baseline, baseline_result = scored_baseline or evaluate_baseline(config, baseline_path, manager, with_result=True)
     start = coupling_start(config, baseline_result)
     coordinator = build_problem(config, manager, fixed, start, source)
     if config.objectives is not None:  # an objective no plugin or simulator provides stops here

@@ -18,6 +18,7 @@ from ..plugins import EvmdoPluginManager
 from ..runs.layout import evmdo_artefacts, remove_run
 from .config import StudyConfig
 from .fingerprint import plugin_versions
+from .outcome import evaluate_baseline
 from .parallel import Failure, make_executor
 from .problem import build_problem
 from .recorder import Recorder
@@ -28,9 +29,10 @@ MEMBER_STOP_GRACE_S = 10.0  # an interrupted member gets this long to record tha
 
 
 def _member(manager: EvmdoPluginManager, args) -> StudyOutcome:
-    config, baseline_path, run_dir, resume, force, fixed, source, overwrite, overrides = args
+    config, baseline_path, run_dir, resume, force, fixed, source, overwrite, overrides, baseline = args
     return run_single(config, baseline_path, manager, run_dir, resume=resume, force=force, workers=1, progress=False,
-                      fixed=fixed, source=source, overwrite=overwrite, overrides=overrides)
+                      fixed=fixed, source=source, overwrite=overwrite, overrides=overrides,
+                      scored_baseline=baseline)
 
 
 def run_sweep(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager, run_dir: Path, *,
@@ -54,8 +56,12 @@ def run_sweep(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMana
             build_problem(member_config, manager, {sweep.role: design}, source=source)
         except InputError as error:
             raise InputError(f"sweep design '{label}': {error}", source=source) from None
+    # The baseline is every member's (it depends on no swept design): scored once, here, before the
+    # members fork, so they also inherit the simulator's loaded kernel and the plugins' data.
+    baseline = evaluate_baseline(member_config, baseline_path, manager, with_result=True)
     jobs = [(member_config.model_copy(update={"name": f"{config.name}-{label}"}), baseline_path, run_dir / label,
-             resume, force, {sweep.role: design}, source, overwrite, overrides) for label, design in zip(labels, sweep.designs)]
+             resume, force, {sweep.role: design}, source, overwrite, overrides, baseline)
+            for label, design in zip(labels, sweep.designs)]
     plugin_versions(member_config, manager)  # its scan of the installed distributions, once for every forked member
     executor = make_executor(functools.partial(_member, manager), workers, scheduler, timeout_s=None,
                              scheduler_timeout_s=config.scheduler_timeout_s, stop_grace_s=MEMBER_STOP_GRACE_S,
