@@ -18,6 +18,7 @@ from ..lifeline import die_with_parent, name_process, quiet_child
 from .report_context import ReportContext
 
 SectionBuilder = Callable[[ReportContext], list[str]]
+CHILD_TIMEOUT_S = 300.0  # far beyond its figures' seconds: a child that takes longer is stuck, not slow
 
 
 def _child(connection, parent_pid: int, builders: Sequence[SectionBuilder], context: ReportContext) -> None:
@@ -49,13 +50,16 @@ def build_sections(context: ReportContext, builders: Sequence[SectionBuilder],
     try:
         blocks = {id(b): b(context) for b in builders if b not in forked}
         try:
-            kind, payload = parent.recv()
+            kind, payload = parent.recv() if parent.poll(CHILD_TIMEOUT_S) else ("error", None)
         except (EOFError, OSError):  # the child died
             kind, payload = "error", None
     finally:
         parent.close()
-        process.join()
-    if kind == "done":
+        process.join(timeout=1.0)
+        if process.is_alive():  # stuck (e.g. a lock another thread held at the fork): its sections are built here
+            process.kill()
+            process.join()
+    if kind == "done" and payload is not None:
         blocks.update({id(b): result for b, result in zip(forked, payload)})
     else:
         blocks.update({id(b): b(context) for b in forked})
