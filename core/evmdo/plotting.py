@@ -7,14 +7,11 @@ same formats everywhere and every raster figure is sharp enough to project in a 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import cache
 from pathlib import Path
+from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402 - the backend must be chosen first
-
-from .errors import InputError  # noqa: E402
+from .errors import InputError
 
 FIGURE_FORMATS = ("png", "svg", "pdf")
 DEFAULT_FORMATS: tuple[str, ...] = ("png",)
@@ -24,8 +21,30 @@ RASTER_DPI = 160  # PNG resolution: a 7 in wide figure is 1120 px, sharp on a pr
 BASELINE_COLOUR = "#7f7f7f"
 OPTIMUM_COLOUR = "#1f77b4"
 
-plt.rcParams.update({"axes.spines.top": False, "axes.spines.right": False, "axes.titleweight": "bold",
-                     "svg.hashsalt": "evmdo"})  # stable SVG ids: the same figure twice is the same file
+
+
+@cache
+def pyplot():
+    """matplotlib's pyplot on the file backend, with the house style; imported on first use.
+
+    A command that draws nothing (a study without ``--report``, ``--version``, a one-line error) then
+    never pays matplotlib's import, about half a second per process.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update({"axes.spines.top": False, "axes.spines.right": False, "axes.titleweight": "bold",
+                         "svg.hashsalt": "evmdo"})  # stable SVG ids: the same figure twice is the same file
+    return plt
+
+
+def __getattr__(name: str) -> Any:
+    """``from evmdo.plotting import plt`` still works, importing pyplot then."""
+    if name == "plt":
+        return pyplot()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def parse_formats(raw: str | Sequence[str] | None, key: str = "--format") -> tuple[str, ...]:
@@ -51,7 +70,7 @@ def save_figure(figure, directory: Path, stem: str, formats: Sequence[str] = DEF
         path = directory / f"{stem}.{file_format}"
         figure.savefig(path, dpi=RASTER_DPI, format=file_format, metadata=_metadata(file_format))
         written.append(path)
-    plt.close(figure)
+    pyplot().close(figure)
     return written
 
 
