@@ -191,10 +191,14 @@ def chapter5_seconds(python: Path, tree: Path, scale: float) -> float:
 
 
 def tests_seconds(python: Path, tree: Path) -> float:
-    if subprocess.run([str(python), "-c", "import pytest"], capture_output=True).returncode:
-        subprocess.run([str(python), "-m", "pip", "install", "--quiet", "-e", f"{tree}[test]"], check=True)
+    if subprocess.run([str(python), "-c", "import pytest, evmdo_atc_benchmark"], capture_output=True).returncode:
+        # the test extra and the test-only ATC plugins, as the tree's scripts/install.sh --tests installs them
+        extras = ["-e", str(tree / "tests" / "atc_benchmark")] if (tree / "tests" / "atc_benchmark").is_dir() else []
+        subprocess.run([str(python), "-m", "pip", "install", "--quiet", "-e", f"{tree}[test]", *extras], check=True)
+    # as each tree's scripts/test.sh runs it: one worker per core where the tree has pytest-xdist
+    parallel = ["-n", "auto", "--dist", "loadfile"] if "pytest-xdist" in (tree / "pyproject.toml").read_text() else []
     started = time.perf_counter()
-    done = subprocess.run([str(python), "-m", "pytest", "-q", "-x"], cwd=tree, capture_output=True, text=True)
+    done = subprocess.run([str(python), "-m", "pytest", "-q", "-x", *parallel], cwd=tree, capture_output=True, text=True)
     elapsed = time.perf_counter() - started
     if done.returncode:
         raise SystemExit(f"tests failed under {python}:\n{done.stdout[-2000:]}")
