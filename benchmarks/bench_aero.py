@@ -30,6 +30,10 @@ import statistics
 import subprocess
 import sys
 import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_speed import RANDOM_STUDY_POINTS, STUDY_PROBE_IMPORTS  # noqa: E402
 
 MAP_PROBE = """
 import os; os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
@@ -47,13 +51,8 @@ for design in designs[1:]:
 print(json.dumps({"wall_ms": 1e3 * statistics.median(wall), "cpu_ms": 1e3 * statistics.median(cpu)}))
 """
 
-EVALUATION_REST_PROBE = """
-import os; os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-import json, random, statistics, sys, time
+EVALUATION_REST_PROBE = STUDY_PROBE_IMPORTS + """
 import evmdo_geartrain.subsystem as geartrain, evmdo_lapsim.simulator as lapsim
-from evmdo.plugins import get_plugin_manager
-from evmdo.study.config import load_study
-from evmdo.study.problem import build_problem
 excluded, depth = [0.0], [0]
 def timed(function):
     def wrapper(*args, **kwargs):  # the outermost call of an excluded method only
@@ -69,12 +68,7 @@ def timed(function):
 for owner, names in ((geartrain.GeartrainSubsystem, ("solve", "evaluate", "vehicle_contribution")), (lapsim.LapSim, ("simulate",))):
     for name in names:
         setattr(owner, name, timed(getattr(owner, name)))
-config, _ = load_study(sys.argv[2])
-coordinator = build_problem(config, get_plugin_manager())
-rng = random.Random(0)
-lower, upper, _ = coordinator.bounds()
-points = [coordinator.decode([rng.uniform(lo, hi) for lo, hi in zip(lower, upper)]) for _ in range(int(sys.argv[1]))]
-coordinator.evaluate(points[0])
+""" + RANDOM_STUDY_POINTS + """
 cpu, rest = [], []
 for point in points[1:]:
     excluded[0] = 0.0
@@ -143,7 +137,6 @@ def against(revision: str, repeats: int, calls: int) -> None:
     """Issue 13's rows: REV's interpreter and this one, alternating, medians of ``repeats`` probes each."""
     from pathlib import Path
 
-    sys.path.insert(0, str(Path(__file__).parent))
     from bench_speed import ROOT, probe, reference_python
 
     old_python, new_python = reference_python(revision), Path(sys.executable)

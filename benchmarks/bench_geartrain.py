@@ -28,6 +28,9 @@ import tempfile
 from io import BytesIO
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_speed import RANDOM_STUDY_POINTS, STUDY_PROBE_IMPORTS  # noqa: E402
+
 ROOT = Path(__file__).resolve().parents[1]
 FIRST_TARGET = 13.947
 
@@ -61,12 +64,7 @@ print(json.dumps({{"new_target_median_ms": statistics.median(new), "new_target_s
                    "new_targets_total_ms": sum(new), "repeated_median_ms": statistics.median(repeated)}}))
 """
 
-SHARE = """
-import os; os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-import json, random, statistics, sys, time
-from evmdo.plugins import get_plugin_manager
-from evmdo.study.config import load_study
-from evmdo.study.problem import build_problem
+SHARE = STUDY_PROBE_IMPORTS + """
 from evmdo_geartrain.subsystem import GeartrainSubsystem
 spent = [0.0]
 def timed(method):
@@ -78,12 +76,7 @@ def timed(method):
             spent[0] += time.process_time() - started
     return wrapper
 GeartrainSubsystem.solve, GeartrainSubsystem.evaluate = timed(GeartrainSubsystem.solve), timed(GeartrainSubsystem.evaluate)
-config, _ = load_study(sys.argv[2])
-coordinator = build_problem(config, get_plugin_manager())
-rng = random.Random(0)
-lower, upper, _ = coordinator.bounds()
-points = [coordinator.decode([rng.uniform(lo, hi) for lo, hi in zip(lower, upper)]) for _ in range(int(sys.argv[1]))]
-coordinator.evaluate(points[0])
+""" + RANDOM_STUDY_POINTS + """
 share, total = [], []
 for point in points[1:]:
     spent[0], started = 0.0, time.process_time()

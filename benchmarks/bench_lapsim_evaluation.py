@@ -19,14 +19,9 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_speed import ROOT, probe, reference_python  # noqa: E402
+from bench_speed import RANDOM_STUDY_POINTS, ROOT, STUDY_PROBE_IMPORTS, probe, reference_python  # noqa: E402
 
-SHARE_PROBE = """
-import os; os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-import json, random, statistics, sys, time
-from evmdo.plugins import get_plugin_manager
-from evmdo.study.config import load_study
-from evmdo.study.problem import build_problem
+SHARE_PROBE = STUDY_PROBE_IMPORTS + """
 from evmdo_lapsim import simulator as lapsim
 spent = []
 original = lapsim.LapSim.simulate
@@ -37,12 +32,7 @@ def timed(self, *args, **kwargs):
     finally:
         spent.append((time.perf_counter() - wall, time.process_time() - cpu))
 lapsim.LapSim.simulate = timed
-config, _ = load_study(sys.argv[2])
-coordinator = build_problem(config, get_plugin_manager())
-rng = random.Random(0)
-lower, upper, _ = coordinator.bounds()
-points = [coordinator.decode([rng.uniform(lo, hi) for lo, hi in zip(lower, upper)]) for _ in range(int(sys.argv[1]))]
-coordinator.evaluate(points[0])
+""" + RANDOM_STUDY_POINTS + """
 lap_wall, lap_cpu, evaluation_wall = [], [], []
 for point in points[1:]:
     before, started = len(spent), time.perf_counter()

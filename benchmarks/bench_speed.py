@@ -60,19 +60,26 @@ for _ in range(int(sys.argv[1])):
 print(json.dumps({"wall_ms": 1e3 * statistics.median(wall), "cpu_ms": 1e3 * statistics.median(cpu), "first_s": first}))
 """
 
-EVALUATION_PROBE = """
+#: What every per-evaluation probe starts with (this file's and bench_aero / bench_geartrain /
+#: bench_lapsim_evaluation's): the imports, then ``argv[1]`` random decoded points of the study
+#: ``argv[2]``, seed 0, the first evaluated once to warm up. Plain code, so it runs in any tree.
+STUDY_PROBE_IMPORTS = """
 import os; os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import json, random, statistics, sys, time
 from evmdo.plugins import get_plugin_manager
 from evmdo.study.config import load_study
 from evmdo.study.problem import build_problem
+"""
+RANDOM_STUDY_POINTS = """
 config, _ = load_study(sys.argv[2])
-manager = get_plugin_manager()
-coordinator = build_problem(config, manager)
+coordinator = build_problem(config, get_plugin_manager())
 rng = random.Random(0)
 lower, upper, _ = coordinator.bounds()
 points = [coordinator.decode([rng.uniform(lo, hi) for lo, hi in zip(lower, upper)]) for _ in range(int(sys.argv[1]))]
 coordinator.evaluate(points[0])
+"""
+
+EVALUATION_PROBE = STUDY_PROBE_IMPORTS + RANDOM_STUDY_POINTS + """
 wall, cpu = [], []
 for point in points[1:]:
     w, c = time.perf_counter(), time.process_time()

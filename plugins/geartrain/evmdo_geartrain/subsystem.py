@@ -67,12 +67,19 @@ class GeartrainSubsystem(Subsystem):
         """
         checked, options = self.check_design(design), options or GearTrainOptions()
         key = (tuple(sorted(checked.items())), options)
-        cache = self.__dict__.setdefault("_evaluations", BoundedCache(EVALUATION_CACHE_SIZE))
+        cache = self._evaluation_cache()
         cached = cache.get(key)
         if cached is None:
             cached = _evaluations(design_arrays(checked), options, [checked])[0]
             cache.put(key, cached)
         return cached.model_copy(deep=True)  # callers own their copy
+
+    def _evaluation_cache(self) -> BoundedCache:
+        """This instance's analysed designs, by design and options (filled by ``evaluate`` and the warm-up)."""
+        cache = self.__dict__.get("_evaluations")
+        if cache is None:  # not setdefault: that would build a cache on every call
+            cache = self.__dict__["_evaluations"] = BoundedCache(EVALUATION_CACHE_SIZE)
+        return cache
 
     def _warm(self, problem: LocalProblem[GearTrainOptions], table: CandidateTable, memo: FaceWidthMemo,
               context: DurabilityContext, slack: float) -> None:
@@ -91,7 +98,7 @@ class GeartrainSubsystem(Subsystem):
             return
         arrays = table.rows(rows) | {"fw1_in": memo.fw1_in[rows], "fw2_in": memo.fw2_in[rows]}
         designs = [self.check_design(self._row_design(table, int(row), memo.fw1_in[row], memo.fw2_in[row])) for row in rows]
-        cache = self.__dict__.setdefault("_evaluations", BoundedCache(EVALUATION_CACHE_SIZE))
+        cache = self._evaluation_cache()
         for checked, evaluation in zip(designs, _evaluations(arrays, options, designs)):
             cache.put((tuple(sorted(checked.items())), options), evaluation)
 
