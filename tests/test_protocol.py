@@ -162,3 +162,27 @@ def test_a_constructed_response_is_a_valid_one(grid):
     numpy_numbers = grid.respond(evaluation, Targets(), objective=np.float64(1.0), penalty=np.float64(0.0),
                                  evaluations=np.int64(3), started=0.0, solver="scan")
     assert type(numpy_numbers.evaluations) is int and type(numpy_numbers.objective) is float
+
+
+def test_frozen_options_are_parsed_once_per_distinct_options(grid):
+    first = grid.parse_options({"y_slack": 0.2})
+    assert grid.parse_options({"y_slack": 0.2}) is first  # a study sends the same options every evaluation
+    assert grid.parse_options({"y_slack": 0.3}) is not first and grid.parse_options({"y_slack": 0.3}).y_slack == 0.3
+    assert grid.parse_options(None) == GridOptions()
+    for _ in range(2):  # a bad value is an error every time, never a cached answer
+        with pytest.raises(InputError, match="y_slack"):
+            grid.parse_options({"y_slack": -1.0})
+
+
+def test_mutable_options_models_are_parsed_every_call():
+    class Mutable(BaseModel):
+        model_config = ConfigDict(extra="forbid")
+        y_slack: float = 0.5
+
+    class MutableGrid(GridSubsystem):
+        @property
+        def spec(self):
+            return super().spec.model_copy(update={"options_model": Mutable})
+
+    subsystem = MutableGrid()
+    assert subsystem.parse_options({"y_slack": 0.1}) is not subsystem.parse_options({"y_slack": 0.1})

@@ -7,7 +7,7 @@ through the core's contracts, runs the lap simulator and returns minus the weigh
 from __future__ import annotations
 
 import json
-from collections.abc import Mapping
+from collections.abc import Hashable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -45,7 +45,7 @@ class VehicleAnalysis:
         self._contributions: BoundedCache[VehicleContribution] = BoundedCache(CONTRIBUTION_CACHE_SIZE)
 
     def contribution(self, role: str, response: Response) -> VehicleContribution:
-        key = json.dumps([role, response.design], sort_keys=True, default=str)
+        key = _contribution_key(role, response.design)
         cached = self._contributions.get(key)
         if cached is None:
             evaluation = Evaluation(design=response.design, outputs=response.outputs)
@@ -77,6 +77,16 @@ class VehicleAnalysis:
             values = [objective_value(o, result, responses) for o in self.config.objectives]
             return tuple(minimised(self.config.objectives, values)), {}, result
         return -weighted_score(result, self.config.objective), {}, result
+
+
+def _contribution_key(role: str, design: Mapping[str, DesignValue]) -> Hashable:
+    """A design's cache key: its (name, type, value) items, so 1, 1.0 and True stay apart as they do in JSON."""
+    key = role, tuple(sorted((name, type(value).__name__, value) for name, value in design.items()))
+    try:
+        hash(key)
+        return key
+    except TypeError:  # an unhashable value (a design is scalars; a plugin may stretch that): its JSON text
+        return json.dumps([role, design], sort_keys=True, default=str)
 
 
 def system_sections(config: StudyConfig, x: Mapping[str, DesignValue]) -> dict[str, Any]:

@@ -52,6 +52,16 @@ def _evaluations(arrays: dict[str, np.ndarray], options: GearTrainOptions, desig
                        constraints={k: v[i] for k, v in constraint_lists.items()}) for i, checked in enumerate(designs)]
 
 
+def owned_copy(evaluation: Evaluation) -> Evaluation:
+    """A copy of a cached evaluation that its caller may change: equal to ``model_copy(deep=True)``'s
+    (its dicts and vector outputs rebuilt; the leaves are immutable numbers, booleans and strings) without
+    ``copy.deepcopy``'s per-leaf machinery (about ninety calls per evaluation) or a second validation."""
+    return Evaluation.model_construct(
+        _fields_set=set(evaluation.model_fields_set), design=dict(evaluation.design),
+        outputs={name: list(value) if isinstance(value, list) else value for name, value in evaluation.outputs.items()},
+        constraints=dict(evaluation.constraints))
+
+
 class GeartrainSubsystem(Subsystem):
     """One wheel's stepped planetary, designed per axle pair (roles geartrain_front / geartrain_rear)."""
 
@@ -72,7 +82,7 @@ class GeartrainSubsystem(Subsystem):
         if cached is None:
             cached = _evaluations(design_arrays(checked), options, [checked])[0]
             cache.put(key, cached)
-        return cached.model_copy(deep=True)  # callers own their copy
+        return owned_copy(cached)  # callers own their copy
 
     def _evaluation_cache(self) -> BoundedCache:
         """This instance's analysed designs, by design and options (filled by ``evaluate`` and the warm-up)."""

@@ -173,3 +173,24 @@ def performance(vehicle: VehicleModel, power_limit_W: float, speed_step_mps: flo
     return Performance(vehicle=vehicle, power_limit_W=power,
                        drive=AccelerationTable.tabulate(speeds, lateral, drive_grid.reshape(speeds.size, lateral.size)),
                        brake=brake, steady=steady)
+
+
+def performance_pair(vehicle: VehicleModel, power_limit_W: float, other_power_limit_W: float, speed_step_mps: float,
+                     lateral_step_mps2: float) -> tuple[Performance, Performance]:
+    """``performance`` at two power limits of one vehicle, compiled, the brake table shared, the grids in one kernel pass.
+
+    The same tables as ``performance(vehicle, power_limit_W)`` and ``performance(vehicle,
+    other_power_limit_W, brake=<the first's brake>)``: a lateral grid is ``k * step`` for k up to
+    a count set by the steady capability, so both are tabulated on the longer grid and each
+    keeps its own columns (a node's value does not depend on the grid around it).
+    """
+    powers = [min(limit, vehicle.battery.discharge_power_W) for limit in (power_limit_W, other_power_limit_W)]
+    speeds = speed_grid(vehicle, speed_step_mps)
+    steadies = [steady_state_limits(vehicle, speeds, power, True) for power in powers]
+    laterals = [lateral_grid(float(steady.lateral_capability_mps2.max()) * 1.02, lateral_step_mps2) for steady in steadies]
+    widest = max(laterals, key=lambda grid: grid.size)
+    drive, other_drive, brake_grid = kernel.acceleration_grids_pair(vehicle, speeds, widest, *powers)
+    brake = AccelerationTable.tabulate(speeds, laterals[0], brake_grid[:, :laterals[0].size])
+    return tuple(Performance(vehicle=vehicle, power_limit_W=power, brake=brake, steady=steady, compiled=True,
+                             drive=AccelerationTable.tabulate(speeds, lateral, grid[:, :lateral.size]))
+                 for power, steady, lateral, grid in zip(powers, steadies, laterals, (drive, other_drive)))  # type: ignore[return-value]

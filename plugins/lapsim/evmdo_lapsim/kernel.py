@@ -21,7 +21,7 @@ from .motor import MINIMUM_EFFICIENCY, RPM_PER_RADPS
 from .vehicle import VehicleModel
 
 __all__ = ["AVAILABLE", "KernelUnavailableWarning", "default_enabled", "enabled", "vehicle_parameters",
-           "acceleration_grids", "steady_lateral", "power_limited_top_speed", "braking_envelope", "forward_sweep",
+           "acceleration_grids", "acceleration_grids_pair", "steady_lateral", "power_limited_top_speed", "braking_envelope", "forward_sweep",
            "segment_energy", "solve_run"]
 
 
@@ -55,55 +55,74 @@ def enabled(requested: bool | None = None) -> bool:
 
 
 def vehicle_parameters(vehicle: VehicleModel) -> np.ndarray:
-    """The vehicle as the kernel takes it, one float vector (see ``kernel_physics``), built once per vehicle and kept on it."""
+    """The vehicle as the kernel takes it, one float vector (see ``kernel_physics``), built once per vehicle and kept on it.
+
+    The scalars are set in one assignment and the motor's tables (torque curve, uniform efficiency
+    map, search hints: the bulk of the vector) come ready-made from the motor, which many vehicles
+    share; only the aero tables are the vehicle's own.
+    """
     cached = vehicle.__dict__.get("_kernel_parameters")
     if cached is not None:
         return cached
     c, tire, motor = vehicle.chassis, vehicle.chassis.tire, vehicle.motor
-    grid, (torque_step, speed_step) = motor._uniform_map()
-    p = np.empty(kp.PARAMETER_COUNT)
-    p[[kp.MASS, kp.GRAVITY, kp.WHEEL_BASE, kp.COG_X, kp.COG_Z, kp.TRACK, kp.LLTD, kp.ROLLING, kp.RADIUS,
-       kp.INVERTER, kp.AIR_DENSITY]] = (vehicle.mass_kg, c.gravity_mps2, c.wheel_base_m, vehicle.masses.cog_m[0],
-                                        vehicle.masses.cog_m[2], c.track_m, c.lateral_load_transfer_front,
-                                        c.rolling_resistance_coefficient, c.wheel_loaded_radius_m,
-                                        c.inverter_efficiency, vehicle.aero.air_density_kgpm3)
-    p[[kp.RATIO_F, kp.RATIO_R, kp.GEAR_EFF_F, kp.GEAR_EFF_R]] = (*vehicle.gear_ratio, *vehicle.gear_efficiency)
-    p[[kp.FZ_REF, kp.MUX_REF, kp.MUY_REF, kp.MUX_SENS, kp.MUY_SENS]] = (
-        tire.fz_reference_N, tire.mu_x_reference, tire.mu_y_reference, tire.mu_x_load_sensitivity_1pN,
-        tire.mu_y_load_sensitivity_1pN)
-    p[[kp.SPEED_LIMIT_RPM, kp.TORQUE_STEP, kp.MAP_SPEED_STEP, kp.MIN_EFFICIENCY, kp.RPM_PER_RADPS]] = (
-        motor.speed_limit_rpm, torque_step, speed_step, MINIMUM_EFFICIENCY, RPM_PER_RADPS)
+    motor_tables, (curve_count, grid_rows, grid_columns, torque_step, speed_step, buckets, span) = _motor_tables(motor)
     weight, a, wheel_base, radius = vehicle.mass_kg * c.gravity_mps2, vehicle.masses.cog_m[0], c.wheel_base_m, c.wheel_loaded_radius_m
     (ratio_f, ratio_r), (efficiency_f, efficiency_r) = vehicle.gear_ratio, vehicle.gear_efficiency
-    p[[kp.STATIC_F, kp.STATIC_R, kp.WEIGHT, kp.RPM_PER_MPS_F, kp.RPM_PER_MPS_R]] = (
-        weight * (wheel_base - a) / wheel_base, weight * a / wheel_base, weight,
-        ratio_f / radius * RPM_PER_RADPS, ratio_r / radius * RPM_PER_RADPS)
-    p[[kp.DRIVE_FORCE_F, kp.DRIVE_FORCE_R, kp.REGEN_FORCE_F, kp.REGEN_FORCE_R]] = (
-        ratio_f * efficiency_f / radius, ratio_r * efficiency_r / radius,
-        ratio_f * (1.0 / efficiency_f) / radius, ratio_r * (1.0 / efficiency_r) / radius)
-    p[[kp.TORQUE_DRIVE_F, kp.TORQUE_DRIVE_R, kp.TORQUE_REGEN_F, kp.TORQUE_REGEN_R]] = (
-        1.0 / p[[kp.DRIVE_FORCE_F, kp.DRIVE_FORCE_R, kp.REGEN_FORCE_F, kp.REGEN_FORCE_R]])
     mass, cog_z = vehicle.mass_kg, vehicle.masses.cog_m[2]
-    p[[kp.INV_TORQUE_STEP, kp.INV_MAP_SPEED_STEP, kp.PITCH_PER_AX, kp.ROLL_PER_AY, kp.FRONT_LATERAL, kp.REAR_LATERAL]] = (
-        1.0 / torque_step, 1.0 / speed_step, mass * cog_z / wheel_base, mass * cog_z / c.track_m,
-        (wheel_base - a) / wheel_base, a / wheel_base)
-    p[[kp.CHAIN_F, kp.CHAIN_R]] = (c.inverter_efficiency * efficiency_f, c.inverter_efficiency * efficiency_r)
     aero = vehicle.aero
-    tables = [np.ravel(np.asarray(values, dtype=float)) for values in (
-        aero.speed_mps, aero.downforce_area_m2, aero.drag_area_m2, aero.front_share,
-        motor.curve_speed_rpm, motor.curve_torque_Nm, grid)]
-    p[kp.AERO_AT], p[kp.AERO_COUNT] = kp.PARAMETER_COUNT, tables[0].size
-    p[kp.CURVE_AT], p[kp.CURVE_COUNT] = p[kp.AERO_AT] + 4 * tables[0].size, tables[4].size
-    p[kp.GRID_AT], (p[kp.GRID_ROWS], p[kp.GRID_COLUMNS]) = p[kp.CURVE_AT] + 2 * tables[4].size, np.shape(grid)
-    knots = tables[4]
+    aero_tables = [np.ravel(np.asarray(values, dtype=float)) for values in (
+        aero.speed_mps, aero.downforce_area_m2, aero.drag_area_m2, aero.front_share)]
+    aero_count = aero_tables[0].size
+    drive_f, drive_r = ratio_f * efficiency_f / radius, ratio_r * efficiency_r / radius
+    regen_f, regen_r = ratio_f * (1.0 / efficiency_f) / radius, ratio_r * (1.0 / efficiency_r) / radius
+    curve_at = kp.PARAMETER_COUNT + 4 * aero_count
+    grid_at = curve_at + 2 * curve_count
+    values = {
+        kp.MASS: vehicle.mass_kg, kp.GRAVITY: c.gravity_mps2, kp.WHEEL_BASE: c.wheel_base_m, kp.COG_X: a, kp.COG_Z: cog_z,
+        kp.TRACK: c.track_m, kp.LLTD: c.lateral_load_transfer_front, kp.ROLLING: c.rolling_resistance_coefficient,
+        kp.RADIUS: radius, kp.INVERTER: c.inverter_efficiency, kp.AIR_DENSITY: aero.air_density_kgpm3,
+        kp.RATIO_F: ratio_f, kp.RATIO_R: ratio_r, kp.GEAR_EFF_F: efficiency_f, kp.GEAR_EFF_R: efficiency_r,
+        kp.FZ_REF: tire.fz_reference_N, kp.MUX_REF: tire.mu_x_reference, kp.MUY_REF: tire.mu_y_reference,
+        kp.MUX_SENS: tire.mu_x_load_sensitivity_1pN, kp.MUY_SENS: tire.mu_y_load_sensitivity_1pN,
+        kp.SPEED_LIMIT_RPM: motor.speed_limit_rpm, kp.TORQUE_STEP: torque_step, kp.MAP_SPEED_STEP: speed_step,
+        kp.MIN_EFFICIENCY: MINIMUM_EFFICIENCY, kp.RPM_PER_RADPS: RPM_PER_RADPS,
+        kp.STATIC_F: weight * (wheel_base - a) / wheel_base, kp.STATIC_R: weight * a / wheel_base, kp.WEIGHT: weight,
+        kp.RPM_PER_MPS_F: ratio_f / radius * RPM_PER_RADPS, kp.RPM_PER_MPS_R: ratio_r / radius * RPM_PER_RADPS,
+        kp.DRIVE_FORCE_F: drive_f, kp.DRIVE_FORCE_R: drive_r, kp.REGEN_FORCE_F: regen_f, kp.REGEN_FORCE_R: regen_r,
+        kp.TORQUE_DRIVE_F: 1.0 / drive_f, kp.TORQUE_DRIVE_R: 1.0 / drive_r,
+        kp.TORQUE_REGEN_F: 1.0 / regen_f, kp.TORQUE_REGEN_R: 1.0 / regen_r,
+        kp.INV_TORQUE_STEP: 1.0 / torque_step, kp.INV_MAP_SPEED_STEP: 1.0 / speed_step,
+        kp.PITCH_PER_AX: mass * cog_z / wheel_base, kp.ROLL_PER_AY: mass * cog_z / c.track_m,
+        kp.FRONT_LATERAL: (wheel_base - a) / wheel_base, kp.REAR_LATERAL: a / wheel_base,
+        kp.CHAIN_F: c.inverter_efficiency * efficiency_f, kp.CHAIN_R: c.inverter_efficiency * efficiency_r,
+        kp.AERO_AT: kp.PARAMETER_COUNT, kp.AERO_COUNT: aero_count, kp.CURVE_AT: curve_at, kp.CURVE_COUNT: curve_count,
+        kp.GRID_AT: grid_at, kp.GRID_ROWS: grid_rows, kp.GRID_COLUMNS: grid_columns,
+        kp.HINT_AT: grid_at + grid_rows * grid_columns, kp.HINT_COUNT: buckets, kp.HINT_PER_RPM: buckets / span,
+    }
+    p = np.empty(kp.PARAMETER_COUNT)
+    p[list(values)] = list(values.values())
+    flat = np.concatenate([p, *aero_tables, motor_tables])
+    object.__setattr__(vehicle, "_kernel_parameters", flat)
+    return flat
+
+
+def _motor_tables(motor) -> tuple[np.ndarray, tuple]:
+    """The motor's part of the parameter vector (torque curve, uniform map, curve search hints) and its sizes, kept on the motor."""
+    cached = motor.__dict__.get("_kernel_tables")
+    if cached is not None:
+        return cached
+    grid, (torque_step, speed_step) = motor._uniform_map()
+    knots = np.ravel(np.asarray(motor.curve_speed_rpm, dtype=float))
+    torques = np.ravel(np.asarray(motor.curve_torque_Nm, dtype=float))
     buckets = kp.HINT_BUCKETS_PER_KNOT * knots.size
     span = float(knots[-1] - knots[0]) if knots.size > 1 else 1.0
     starts = knots[0] + np.arange(buckets) * (span / buckets)
     hints = np.clip(np.searchsorted(knots, starts, side="right") - 1, 0, max(knots.size - 2, 0)).astype(float)
-    p[kp.HINT_AT], p[kp.HINT_COUNT], p[kp.HINT_PER_RPM] = p[kp.GRID_AT] + grid.size, buckets, buckets / span
-    flat = np.concatenate([p, *tables, hints])
-    object.__setattr__(vehicle, "_kernel_parameters", flat)
-    return flat
+    rows, columns = np.shape(grid)
+    tables = np.concatenate([knots, torques, np.ravel(np.asarray(grid, dtype=float)), hints])
+    cached = (tables, (knots.size, rows, columns, torque_step, speed_step, buckets, span))
+    object.__setattr__(motor, "_kernel_tables", cached)
+    return cached
 
 
 def acceleration_grids(vehicle: VehicleModel, speeds: np.ndarray, lateral: np.ndarray, power_limit_W: float,
@@ -112,6 +131,13 @@ def acceleration_grids(vehicle: VehicleModel, speeds: np.ndarray, lateral: np.nd
     drive, brake = kernel_tables.acceleration_grids(vehicle_parameters(vehicle), np.asarray(speeds, dtype=float),
                                                     np.asarray(lateral, dtype=float), float(power_limit_W), with_brake)
     return drive, (brake if with_brake else None)
+
+
+def acceleration_grids_pair(vehicle: VehicleModel, speeds: np.ndarray, lateral: np.ndarray, power_limit_W: float,
+                            other_power_limit_W: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Driving acceleration at two power limits and braking on one grid, in one compiled pass (each [speeds, lateral])."""
+    return kernel_tables.acceleration_grids_pair(vehicle_parameters(vehicle), np.asarray(speeds, dtype=float),
+                                                 np.asarray(lateral, dtype=float), float(power_limit_W), float(other_power_limit_W))
 
 
 def steady_lateral(vehicle: VehicleModel, speeds: np.ndarray, power_limit_W: float, iterations: int = kp.STEADY_ITERATIONS):

@@ -38,21 +38,42 @@ def power_scale(p, state, v, forces, power_limit, scale, iterations):
 
 
 @njit(inline=True)
-def drive_acceleration(p, state, v, ay, power_limit):
-    """Maximum driving acceleration at (v, a_y): tires, motor torque, battery power; load transfer iterated."""
-    ax, scale = 0.0, 1.0
+def _drive_forces(p, state, ax, ay):
+    """The tire- and motor-limited driving forces (a 4-tuple) at (a_x, a_y): one load-transfer pass."""
     front_limit, rear_limit = state[7], state[8]
-    for iteration in range(LOAD_TRANSFER_ITERATIONS):
-        loads = wheel_loads(p, state, ax, ay)
-        front_use, rear_use = lateral_utilisation(p, loads, ay)
-        capacity = longitudinal_capacity(p, loads, front_use, rear_use)
-        forces = (min(capacity[0], front_limit), min(capacity[1], front_limit), min(capacity[2], rear_limit),
-                  min(capacity[3], rear_limit))
-        if iteration >= LOAD_TRANSFER_ITERATIONS - 2:  # then once more: loads moved with the scaled acceleration
-            first = iteration == LOAD_TRANSFER_ITERATIONS - 2
-            scale = power_scale(p, state, v, forces, power_limit, 1.0 if first else scale, POWER_ITERATIONS if first else 1)
+    loads = wheel_loads(p, state, ax, ay)
+    front_use, rear_use = lateral_utilisation(p, loads, ay)
+    capacity = longitudinal_capacity(p, loads, front_use, rear_use)
+    return (min(capacity[0], front_limit), min(capacity[1], front_limit), min(capacity[2], rear_limit),
+            min(capacity[3], rear_limit))
+
+
+@njit(inline=True)
+def drive_unpowered(p, state, ay):
+    """The load-transfer passes before the power limit enters: a_x after them (the same at every power limit)."""
+    ax, scale = 0.0, 1.0
+    for _ in range(LOAD_TRANSFER_ITERATIONS - 2):
+        forces = _drive_forces(p, state, ax, ay)
         ax = ((forces[0] * scale + forces[1] * scale + forces[2] * scale + forces[3] * scale) - state[2]) / p[MASS]
     return ax
+
+
+@njit(inline=True)
+def drive_powered(p, state, v, ay, ax, power_limit):
+    """The last two load-transfer passes from :func:`drive_unpowered`'s a_x, the battery power held at ``power_limit``."""
+    scale = 1.0
+    for iteration in range(LOAD_TRANSFER_ITERATIONS - 2, LOAD_TRANSFER_ITERATIONS):
+        forces = _drive_forces(p, state, ax, ay)
+        first = iteration == LOAD_TRANSFER_ITERATIONS - 2  # then once more: loads moved with the scaled acceleration
+        scale = power_scale(p, state, v, forces, power_limit, 1.0 if first else scale, POWER_ITERATIONS if first else 1)
+        ax = ((forces[0] * scale + forces[1] * scale + forces[2] * scale + forces[3] * scale) - state[2]) / p[MASS]
+    return ax
+
+
+@njit(inline=True)
+def drive_acceleration(p, state, v, ay, power_limit):
+    """Maximum driving acceleration at (v, a_y): tires, motor torque, battery power; load transfer iterated."""
+    return drive_powered(p, state, v, ay, drive_unpowered(p, state, ay), power_limit)
 
 
 @njit(inline=True)
@@ -132,3 +153,23 @@ def acceleration_grids(p, speeds, lateral, power_limit, with_brake):
             if with_brake:
                 brake[i, j] = brake_deceleration(p, state, lateral[j])
     return drive, brake
+
+
+@njit
+def acceleration_grids_pair(p, speeds, lateral, power_limit, other_power_limit):
+    """``acceleration_grids`` (with the brake) and the driving grid at a second power limit, in one pass.
+
+    The speed state and the load-transfer passes before the power limit enters are computed once
+    per grid node for both limits (the same operations in the same order: the same values).
+    """
+    drive = np.empty((speeds.size, lateral.size))
+    other = np.empty((speeds.size, lateral.size))
+    brake = np.empty((speeds.size, lateral.size))
+    for i in range(speeds.size):
+        state = speed_state(p, speeds[i])
+        for j in range(lateral.size):
+            ax = drive_unpowered(p, state, lateral[j])
+            drive[i, j] = drive_powered(p, state, speeds[i], lateral[j], ax, power_limit)
+            other[i, j] = drive_powered(p, state, speeds[i], lateral[j], ax, other_power_limit)
+            brake[i, j] = brake_deceleration(p, state, lateral[j])
+    return drive, other, brake

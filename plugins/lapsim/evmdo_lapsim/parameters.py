@@ -9,6 +9,7 @@ inside a tire or motor file are relative to that file, then to the shipped data.
 
 from __future__ import annotations
 
+import json
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -17,6 +18,7 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from evmdo.cache import BoundedCache
 from evmdo.errors import InputError
 from evmdo.io import parse_model, resolve_paths
 
@@ -146,5 +148,23 @@ def _merge(base: dict[str, Any], overrides: dict[str, Any]) -> dict[str, Any]:
 
 
 def chassis_parameters(overrides: dict[str, Any] | None = None) -> ChassisParameters:
-    """Shipped defaults with ``overrides`` (``VehicleAssembly.chassis``) applied."""
-    return parse_model(ChassisParameters, _merge(_defaults(), _component_files(overrides or {})), "vehicle chassis")
+    """Shipped defaults with ``overrides`` (``VehicleAssembly.chassis``) applied.
+
+    The (frozen) parameters of overrides that name no tire or motor file are parsed once per
+    process and kept: a study sends the same chassis with every evaluation.
+    """
+    overrides = overrides or {}
+    try:
+        key = None if any(isinstance(overrides.get(name), str) for name in ("tire", "motor")) else json.dumps(overrides, sort_keys=True)
+    except (TypeError, ValueError):  # not JSON (a caller's own objects): parsed every time
+        key = None
+    cached = _PARSED.get(key) if key is not None else None
+    if cached is None:
+        cached = parse_model(ChassisParameters, _merge(_defaults(), _component_files(overrides)), "vehicle chassis")
+        if key is not None:
+            _PARSED.put(key, cached)
+    return cached
+
+
+#: Chassis parameters by their overrides' JSON text (a few per process: the study's, the baseline's).
+_PARSED: BoundedCache[ChassisParameters] = BoundedCache(32)

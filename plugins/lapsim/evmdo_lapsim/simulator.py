@@ -25,7 +25,7 @@ from evmdo.errors import InputError
 from evmdo.subsystem import ANY_ROLE, LapSimulator
 
 from . import courses, events as ev
-from .envelope import Performance, performance
+from .envelope import Performance, performance, performance_pair
 from .kernel import enabled as kernel_enabled
 from .loads import event_loads, run_loads
 from .parameters import chassis_parameters, read_yaml
@@ -50,18 +50,28 @@ class Prepared:
     own motor tables, at the DC-link voltage its full-throttle current leaves.
     """
 
-    def __init__(self, assembly: VehicleAssembly, settings: ev.EventSettings, compiled: bool = True):
+    vehicle: VehicleModel
+    events: Performance
+    endurance: Performance
+
+    def __init__(self, assembly: VehicleAssembly, settings: ev.EventSettings, compiled: bool = True, shared: bool = True):
+        """``shared``: where both power limits drive one vehicle (the fixed-600 V motor), tabulate them in one
+        kernel pass (``envelope.performance_pair``: the same tables); False tabulates each on its own."""
         built = build_vehicle(assembly, settings.aero_speed_step_mps, compiled)
         steps = (settings.speed_step_mps, settings.lateral_step_mps2)
         auxiliary = built.auxiliary_power_W
         traction = lambda limit_W: min(limit_W - auxiliary, built.battery.discharge_power_W)  # noqa: E731 - as envelope.performance
-        self.vehicle: VehicleModel = at_power_limit(built, traction(assembly.powertrain.power_limit_W), compiled)
-        self.events: Performance = performance(self.vehicle, assembly.powertrain.power_limit_W - auxiliary, *steps,
-                                               compiled=compiled)
-        endurance_limit = assembly.powertrain.endurance_power_limit_W
-        self.endurance: Performance = (self.events if endurance_limit == assembly.powertrain.power_limit_W
-                                       else performance(at_power_limit(built, traction(endurance_limit), compiled), endurance_limit - auxiliary,
-                                                        *steps, brake=self.events.brake, compiled=compiled))
+        power_limit, endurance_limit = assembly.powertrain.power_limit_W, assembly.powertrain.endurance_power_limit_W
+        self.vehicle = at_power_limit(built, traction(power_limit), compiled)
+        if endurance_limit == power_limit:
+            self.events = self.endurance = performance(self.vehicle, power_limit - auxiliary, *steps, compiled=compiled)
+            return
+        endurance_vehicle = at_power_limit(built, traction(endurance_limit), compiled)
+        if compiled and shared and endurance_vehicle is self.vehicle:
+            self.events, self.endurance = performance_pair(self.vehicle, power_limit - auxiliary, endurance_limit - auxiliary, *steps)
+            return
+        self.events = performance(self.vehicle, power_limit - auxiliary, *steps, compiled=compiled)
+        self.endurance = performance(endurance_vehicle, endurance_limit - auxiliary, *steps, brake=self.events.brake, compiled=compiled)
 
 
 class LapSim(LapSimulator):
