@@ -1,4 +1,9 @@
-"""The CLI: --json prints only JSON, bad input is one line with exit code 2 and no traceback."""
+"""The CLI: --json prints only JSON, bad input is one line with exit code 2 and no traceback.
+
+Most commands run in this process (their behaviour is the point); a few run as ``python -m
+evmdo.cli.main`` to show the process boundary itself: only JSON on stdout, exit code 2, one
+stderr line and no traceback from a real process.
+"""
 
 import json
 import subprocess
@@ -8,10 +13,17 @@ import pytest
 
 from evmdo.cli.main import main
 from evmdo.io import apply_overrides
+from evmdo_test_support.in_process import in_process_cli
 
 
 def run_cli(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "evmdo.cli.main", *args], capture_output=True, text=True, timeout=300)
+
+
+@pytest.fixture
+def cli(capsys):
+    """``evmdo ARGS`` in this process with the installed plugins: (exit code, stdout, stderr)."""
+    return in_process_cli(capsys)
 
 
 def test_plugins_json_is_machine_readable():
@@ -21,9 +33,10 @@ def test_plugins_json_is_machine_readable():
     assert {"aero", "accumulator", "geartrain", "lapsim"} <= names
 
 
-def test_schema_exports_every_contract(tmp_path):
-    result = run_cli("schema", "--json")
-    schemas = json.loads(result.stdout)
+def test_schema_exports_every_contract(tmp_path, cli):
+    code, out, err = cli("schema", "--json")
+    assert code == 0, err
+    schemas = json.loads(out)
     for name in ("SubsystemSpec", "Targets", "Response", "AeroMap", "MotorLoadSpectrum", "StudyConfig"):
         assert schemas[name]["additionalProperties"] is False
         assert all("description" in field for field in schemas[name]["properties"].values()), name
@@ -36,33 +49,42 @@ def test_schema_exports_every_contract(tmp_path):
     ("aero: [unclosed", "malformed YAML"),
     ("- a list", "expected a mapping"),
 ])
-def test_bad_files_are_one_line_errors(tmp_path, content, expected):
+def test_bad_files_are_one_line_errors(tmp_path, cli, content, expected):
     path = tmp_path / "vehicle.yaml"
     if content is not None:
         path.write_text(content)
+    code, _, err = cli("lapsim", str(path))
+    assert code == 2
+    assert err.count("\n") == 1 and expected in err and "Traceback" not in err
+    assert str(path) in err
+
+
+def test_a_bad_file_from_a_real_process_is_one_line_with_exit_2(tmp_path):
+    path = tmp_path / "vehicle.yaml"
+    path.write_text("aero: [unclosed")
     result = run_cli("lapsim", str(path))
-    assert result.returncode == 2
-    assert result.stderr.count("\n") == 1 and expected in result.stderr and "Traceback" not in result.stderr
+    assert result.returncode == 2 and result.stdout == ""
+    assert result.stderr.count("\n") == 1 and "malformed YAML" in result.stderr and "Traceback" not in result.stderr
     assert str(path) in result.stderr
 
 
-def test_unknown_subsystem_is_one_line(tmp_path):
-    result = run_cli("subsystem", "suspension", "spec")
-    assert result.returncode == 2 and "no subsystem 'suspension'" in result.stderr and result.stderr.count("\n") == 1
+def test_unknown_subsystem_is_one_line(cli):
+    code, _, err = cli("subsystem", "suspension", "spec")
+    assert code == 2 and "no subsystem 'suspension'" in err and err.count("\n") == 1
 
 
-def test_study_errors_name_file_key_and_value(tmp_path):
+def test_study_errors_name_file_key_and_value(tmp_path, cli):
     study = tmp_path / "study.yaml"
     study.write_text("name: s\nbaseline: nowhere.yaml\nobjective: {acceleration: 1}\nvariables: []\nsubsystems: {}\nbugdet: 3\n")
-    result = run_cli("study", str(study))
-    assert result.returncode == 2 and str(study) in result.stderr and "bugdet" in result.stderr
+    code, _, err = cli("study", str(study))
+    assert code == 2 and str(study) in err and "bugdet" in err
 
 
 def test_study_wrong_type_names_the_key(tmp_path):
     study = tmp_path / "study.yaml"
     study.write_text("extends: %s\nbudget: many\n" % (
         __import__("pathlib").Path(__file__).parent / "data" / "toy_study.yaml"))
-    result = run_cli("study", str(study))
+    result = run_cli("study", str(study))  # a study's bad input from a real process: exit 2, the key and value named
     assert result.returncode == 2 and "budget" in result.stderr and "'many'" in result.stderr
 
 

@@ -1,12 +1,15 @@
 """The example cooling department through the whole stack: its drag, mass and power reach the
-car, and a study couples its heat target to the endurance losses of the car it is part of."""
+car, and a study couples its heat target to the endurance losses of the car it is part of.
+
+The commands run in this process, with the installed plugins (the process boundary is
+tests/test_full_stack_baseline.py's and tests/test_cli.py's)."""
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+
+from evmdo_test_support.in_process import run_in_process
 
 pytest.importorskip("evmdo_cooling", reason="the example department is installed by scripts/install.sh")
 
@@ -14,11 +17,10 @@ EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
 def lapsim(vehicle: str) -> dict:
-    completed = subprocess.run([sys.executable, "-m", "evmdo.cli.main", "lapsim", str(EXAMPLES / vehicle), "--json"],
-                               capture_output=True, text=True, timeout=300)
-    assert completed.returncode == 0, completed.stderr
-    assert "ignores" not in completed.stderr, completed.stderr  # the lapsim applies everything the radiator contributes
-    return json.loads(completed.stdout)
+    code, out, err = run_in_process("lapsim", str(EXAMPLES / vehicle), "--json")
+    assert code == 0, err
+    assert "ignores" not in err, err  # the lapsim applies everything the radiator contributes
+    return json.loads(out)
 
 
 @pytest.fixture(scope="module")
@@ -45,21 +47,18 @@ def test_the_lapsim_publishes_the_losses_the_radiator_must_reject(pair):
 
 def test_the_cooling_study_converges_its_coupled_target_and_reports_the_radiator(tmp_path):
     run = tmp_path / "run"
-    completed = subprocess.run([sys.executable, "-m", "evmdo.cli.main", "study",
-                                str(EXAMPLES / "studies" / "all_events_cooling.yaml"), "--set", "budget=4",
-                                "--workers", "1", "--run-dir", str(run), "--json"],
-                               capture_output=True, text=True, timeout=600)
-    assert completed.returncode == 0, completed.stderr
-    best = json.loads(completed.stdout)["best"]
+    code, out, err = run_in_process("study", str(EXAMPLES / "studies" / "all_events_cooling.yaml"), "--set", "budget=4",
+                                    "--workers", "1", "--run-dir", str(run), "--json")
+    assert code == 0, err
+    best = json.loads(out)["best"]
     coupling = best["coupling"]
     assert coupling["converged"]
     target = coupling["values"]["simulation.endurance.losses_W"]
     assert coupling["outputs"]["simulation.endurance.losses_W"] == pytest.approx(target, rel=1e-3)
     radiator = best["subsystems"]["cooling"]
     assert radiator["feasible"] and radiator["outputs"]["heat_rejection_W"] >= target
-    report = subprocess.run([sys.executable, "-m", "evmdo.cli.main", "report", str(run)],
-                            capture_output=True, text=True, timeout=600)
-    assert report.returncode == 0, report.stderr
+    code, _, err = run_in_process("report", str(run))
+    assert code == 0, err
     text = (run / "report.md").read_text()
     assert "**cooling** (feasible)" in text and "heat_rejection_W" in text
     assert "## Coupled targets" in text and "cooling.heat_target_W" in text

@@ -1,6 +1,9 @@
-"""``evmdo ARGS`` run in the test's own process, its output taken from pytest's ``capsys``."""
+"""``evmdo ARGS`` run in the test's own process: its output from pytest's ``capsys``, or captured directly."""
 
 from __future__ import annotations
+
+import contextlib
+import io
 
 from evmdo.cli.main import main
 
@@ -13,3 +16,11 @@ def in_process_cli(capsys):
         out, err = capsys.readouterr()
         return code, out, err
     return run
+
+
+def run_in_process(*args: str) -> tuple[int, str, str]:
+    """``evmdo ARGS`` in this process, stdout and stderr captured here (for module-scoped fixtures, which have no capsys)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(list(args))
+    return code, out.getvalue(), err.getvalue()

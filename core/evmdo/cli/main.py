@@ -25,7 +25,7 @@ from ..io import validation_message
 from ..plugins import get_plugin_manager
 from ..subsystem import IgnoredQuantityWarning
 from .format import human
-from .parser import build_parser, parse, plugin_groups  # noqa: F401  (build_parser, plugin_groups: public API)
+from .parser import build_parser, parse, plugin_groups, plugins_needed  # noqa: F401  (build_parser, plugin_groups: public API)
 
 EXIT_INTERNAL = 1
 EXIT_BAD_INPUT = 2
@@ -44,7 +44,8 @@ def emit(result: Any, as_json: bool, render=None) -> None:
 
 def run(argv: Sequence[str] | None = None) -> int:
     manager = get_plugin_manager()
-    args = parse(build_parser(manager), list(sys.argv[1:] if argv is None else argv))
+    words = list(sys.argv[1:] if argv is None else argv)
+    args = parse(build_parser(manager if plugins_needed(words) else None), words)
     try:
         result, render = args._handler(args, manager)
     except CheckFailed as failed:  # the report first, then main()'s one line naming what failed (exit 2)

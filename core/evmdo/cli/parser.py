@@ -21,6 +21,7 @@ from . import commands_core, commands_lapsim, commands_runs, commands_study
 from .versions import VersionAction
 
 CORE_COMMANDS = ("plugins", "schema", "subsystem", "lapsim", "study", "report", "runs", "init", "sensitivity")
+TOP_LEVEL_FLAGS = ("--debug", "--json")  # the top-level options that take no value and print nothing
 COMMON_USAGE = (" [-h]", " [--debug]", " [--json]", " [--set KEY=VALUE]")
 
 
@@ -200,6 +201,21 @@ def _add_sensitivity(sub, common) -> None:
     from . import commands_sensitivity
 
     leaf(commands_sensitivity.add_parser(sub, common), commands_sensitivity.sensitivity, "sensitivity", reads_yaml=True)
+
+
+def plugins_needed(argv: list[str]) -> bool:
+    """Whether parsing ``argv`` needs the plugins: the subsystems' names, the plugins' commands, ``--version``, the top-level help.
+
+    A core command other than ``subsystem`` parses the same without them (a plugin group may not
+    shadow a core command), so its parser is built without loading a plugin: ``evmdo study --help``
+    imports no subsystem, and a command's handler loads the plugins it uses when it uses them.
+    """
+    try:
+        words, _ = extract_overrides(argv)
+    except InputError:
+        return True  # parse() reports it, after the plugins loaded as always
+    command = next((word for word in words if word not in TOP_LEVEL_FLAGS), None)
+    return command not in CORE_COMMANDS or command == "subsystem"
 
 
 def plugin_groups(commands: list[PluginCommand]) -> dict[str, list[PluginCommand]]:

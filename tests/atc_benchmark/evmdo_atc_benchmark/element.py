@@ -19,7 +19,6 @@ from typing import Any, ClassVar
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
-from scipy.optimize import minimize
 
 from evmdo.contracts import Evaluation, SubsystemSpec
 from evmdo.protocol import LocalProblem, Solution
@@ -98,6 +97,8 @@ class SlsqpElement(Subsystem):
     def _solve(self, objective: Callable[[Point], float], x0: np.ndarray, options: ElementOptions, maxiter: int,
                extra: Callable[[Point], np.ndarray] | None = None) -> tuple[np.ndarray, int]:
         """SLSQP on ``objective`` subject to g <= -margin (and ``extra(z) >= 0``) within the bounds."""
+        from scipy.optimize import minimize  # on first solve: plugin discovery (every CLI process) stays light
+
         margin = options.constraint_margin
         constraints = [{"type": "ineq",
                         "fun": lambda x: -np.array(list(self.constraint_values(self._point(x)).values())) - margin}]

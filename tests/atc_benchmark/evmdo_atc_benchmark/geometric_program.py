@@ -12,7 +12,6 @@ from importlib import resources
 
 import numpy as np
 import yaml
-from scipy.optimize import minimize
 
 
 @lru_cache(maxsize=1)
@@ -87,6 +86,8 @@ def equalities(z: np.ndarray) -> np.ndarray:
 
 def solve_all_in_one(start: np.ndarray | None = None) -> tuple[np.ndarray, float]:
     """Solve the undecomposed problem with SLSQP; return ``(z, f)``. The reference for ATC."""
+    from scipy.optimize import minimize  # here, not at import: plugin discovery in every CLI process loads this module
+
     data = problem_data()
     bounds = data["variable_bounds"]
     z0 = np.full(14, data["start_value"]) if start is None else np.asarray(start, dtype=float)
