@@ -3,9 +3,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install.sh --tests
-# Plugins must import on their own before their tests run (a smoke test of each distribution).
+# Plugins must import on their own before their tests run (a smoke test of each distribution, one
+# process each): the entry module, and what its hooks import and register when they are called.
+smoke='import importlib, sys
+module = importlib.import_module(f"evmdo_{sys.argv[1]}.plugin")
+for hook in ("evmdo_register_subsystems", "evmdo_register_simulators", "evmdo_register_commands"):
+    getattr(module, hook, lambda register: None)(lambda item: None)'
 for plugin in aero accumulator geartrain lapsim cooling; do
-  .venv/bin/python -c "import evmdo_${plugin}.plugin" || { echo "plugin ${plugin} does not import"; exit 1; }
+  .venv/bin/python -c "$smoke" "$plugin" || { echo "plugin ${plugin} does not import"; exit 1; }
 done
 .venv/bin/evmdo plugins
 # One pytest worker per core, whole files per worker: the module-scoped fixtures (recorded studies)

@@ -116,3 +116,27 @@ def test_lapsim_says_where_the_plots_went(tmp_path, capsys):
     assert main(["lapsim", "--plot", str(tmp_path), "--events", "acceleration", "examples/baseline.yaml"]) == 0
     line = capsys.readouterr().out.splitlines()[-1]
     assert "plots written to" in line and str(tmp_path) in line and ".png" in line
+
+
+def test_only_words_that_need_the_plugins_load_them_to_parse():
+    from evmdo.cli.parser import plugins_needed
+
+    for argv in (["study", "s.yaml"], ["--json", "--debug", "report", "run"], ["lapsim", "load-spectrum", "car.yaml"],
+                 ["--set", "budget=3", "study", "s.yaml"], ["runs", "list"], ["plugins"]):
+        assert not plugins_needed(argv), argv
+    for argv in (["subsystem", "aero", "spec"], ["track", "check"], ["--version"], ["-h", "study"], [], ["--set"]):
+        assert plugins_needed(argv), argv
+
+
+def test_a_core_commands_help_imports_no_plugin():
+    import subprocess
+    import sys
+
+    probe = ("import contextlib, io, sys\nfrom evmdo.cli.main import main\n"
+             "with contextlib.redirect_stdout(io.StringIO()) as out, contextlib.suppress(SystemExit):\n"
+             "    main(['study', '--help'])\n"
+             "assert 'usage: evmdo study' in out.getvalue()\n"
+             "print(sorted({name.split('.')[0] for name in sys.modules if name.startswith('evmdo_')}))")
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]"  # no plugin module: the parser of a core command needs none

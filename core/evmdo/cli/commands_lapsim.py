@@ -67,9 +67,13 @@ def add_load_spectrum_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--output", type=Path, default=None, help="write the MotorLoadSpectrum JSON here")
 
 
-def _assembly(args: argparse.Namespace, manager: EvmdoPluginManager):
-    overrides = args.overrides + track_overrides(args.tracks)
-    config = load_vehicle_file(args.vehicle, overrides)
+def _vehicle_config(args: argparse.Namespace) -> dict:
+    """The vehicle file with its overrides: read before any plugin loads, so that a bad file fails fast."""
+    return load_vehicle_file(args.vehicle, args.overrides + track_overrides(args.tracks))
+
+
+def _assembly(args: argparse.Namespace, manager: EvmdoPluginManager, config: dict | None = None):
+    config = _vehicle_config(args) if config is None else config
     return assemble_vehicle(config, manager, str(args.vehicle))
 
 
@@ -100,8 +104,9 @@ def render_competition(result: dict) -> str:
 def lapsim(args: argparse.Namespace, manager: EvmdoPluginManager):
     events = _parse_events(args.events)
     formats = parse_formats(args.formats)
+    config = _vehicle_config(args)
     simulator = manager.simulator(args.simulator)
-    assembly = _assembly(args, manager)
+    assembly = _assembly(args, manager, config)
     simulator.warn_ignored(assembly)
     if args.log is not None:
         return _compare_log(args, simulator, assembly)

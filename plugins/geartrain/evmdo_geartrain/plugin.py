@@ -1,10 +1,12 @@
-"""evmdo entry point of the gear-train plugin: registers the subsystem and its commands."""
+"""evmdo entry point of the gear-train plugin: registers the subsystem and its commands.
+
+The hooks import what they register: discovering the plugins (every ``evmdo`` command) imports
+this module only, not the model (scipy.interpolate for the AGMA factors).
+"""
 
 from __future__ import annotations
 
 from evmdo.hookspecs import hookimpl
-
-from .subsystem import GeartrainSubsystem
 
 EVMDO_API_VERSION = "2.0"  # the evmdo hook API this plugin is written for
 
@@ -12,6 +14,8 @@ EVMDO_API_VERSION = "2.0"  # the evmdo hook API this plugin is written for
 @hookimpl
 def evmdo_register_subsystems(register) -> None:
     """The 'geartrain' subsystem (used twice by the system, roles geartrain_front and geartrain_rear)."""
+    from .subsystem import GeartrainSubsystem
+
     register(GeartrainSubsystem())
 
 

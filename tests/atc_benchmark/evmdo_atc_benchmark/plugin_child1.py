@@ -2,11 +2,11 @@
 
 from evmdo.hookspecs import hookimpl
 
-from .elements import Child1Element
-
 EVMDO_API_VERSION = "2.0"  # the evmdo hook API this plugin is written for
 
 
 @hookimpl
 def evmdo_register_subsystems(register):
+    from .elements import Child1Element  # on registration: discovery imports this module only
+
     register(Child1Element())
