@@ -1,5 +1,7 @@
 """The evmdo contracts (pydantic v2): everything that crosses a plugin boundary."""
 
+from .aero_map import NodeSource
+
 from .competition import (
     TRACK_EVENTS,
     Competition,
@@ -86,6 +88,7 @@ __all__ = [
     "MarginSpec",
     "MassItem",
     "MotorLoadSpectrum",
+    "NodeSource",
     "OutputSpec",
     "OutputValue",
     "PowertrainSettings",

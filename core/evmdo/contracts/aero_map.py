@@ -6,15 +6,34 @@ the axes' shape), and serialised back to nested lists (JSON, ``model_dump``). A 
 predicts a map builds it straight from its arrays (:meth:`AeroMap.from_arrays`) and the
 simulator reads them back (:meth:`AeroMap.arrays`) without a conversion: turning three
 14 x 21 x 21 grids into nested lists and back cost more than predicting them.
+
+A map can also be built lazily (:meth:`AeroMap.lazy`) on a :class:`NodeSource`, which computes
+grid values at any nodes: a lap simulator that reads only the few nodes around its ride-height
+fixed point asks for those (:meth:`AeroMap.nodes`, memoised), not for three full grids. Every
+other use sees an ordinary map: the grids materialise in full (:meth:`NodeSource.grids`) on
+first access to a grid field, :meth:`AeroMap.arrays`, serialisation (``model_dump``, JSON,
+also nested in another contract), pickling, deep copies, iteration, ``repr`` and equality,
+after which the map has no source. A shallow copy (``model_copy``) stays lazy and shares the
+memo: node values do not depend on the scalars a copy may change.
 """
 
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any, Protocol, runtime_checkable
 
 import numpy as np
-from pydantic import ConfigDict, Field, PlainSerializer, PlainValidator, WithJsonSchema, model_validator
+from pydantic import (
+    ConfigDict,
+    Field,
+    PlainSerializer,
+    PlainValidator,
+    PrivateAttr,
+    SerializerFunctionWrapHandler,
+    WithJsonSchema,
+    model_serializer,
+    model_validator,
+)
 
 from .variables import Contract
 
@@ -54,6 +73,24 @@ Axis = Annotated[np.ndarray, PlainValidator(_float_array(1)), _AS_LISTS, WithJso
 Grid = Annotated[np.ndarray, PlainValidator(_float_array(3)), _AS_LISTS, WithJsonSchema(_nested_schema(3))]
 
 
+@runtime_checkable
+class NodeSource(Protocol):
+    """What computes a lazily built map's grids (:meth:`AeroMap.lazy`): any nodes, or all of them.
+
+    Nodes are flat indices into a grid in C order ([speed, front, rear] raveled). A node's value
+    must be the one ``grids`` gives it, bit for bit: the map reads nodes before it materialises
+    and the grids after, and a simulator must get the same answer from either.
+    """
+
+    def nodes(self, flat_indices: np.ndarray) -> np.ndarray:
+        """:data:`GRIDS` at ``flat_indices`` (1-D int array): one row per grid, in that order, one column per index."""
+        ...
+
+    def grids(self) -> dict[str, np.ndarray]:
+        """Each of :data:`GRIDS` in full, of the axes' shape."""
+        ...
+
+
 class AeroMap(Contract):
     """Aerodynamic coefficients of one fixed aero design over speed and ride heights.
 
@@ -74,8 +111,15 @@ class AeroMap(Contract):
     static_ride_height_rear_mm: float = Field(..., description="Rear ride height with no aero load, mm.")
     source: str = Field("", description="Where the map came from (model, data set, version).")
 
+    # a lazily built map's source and memo: node values [grid, flat node] and which nodes are known
+    _node_source: NodeSource | None = PrivateAttr(None)
+    _node_values: np.ndarray | None = PrivateAttr(None)
+    _node_known: np.ndarray | None = PrivateAttr(None)
+
     @model_validator(mode="after")
     def _shapes(self) -> AeroMap:
+        if self.is_lazy:  # also run when a parent contract takes this map: its grids are checked as they come
+            return self
         shape = tuple(getattr(self, name).size for name in AXES)
         for name in GRIDS:
             got = getattr(self, name).shape
@@ -114,6 +158,132 @@ class AeroMap(Contract):
                 raise
             first = error.errors()[0]
             raise ValueError(f"{first['loc'][0]}: {first['msg']}" if first["loc"] else first["msg"]) from None
+
+    @classmethod
+    def lazy(cls, axes: tuple[np.ndarray, np.ndarray, np.ndarray], node_source: NodeSource, *,
+             static_ride_height_front_mm: float, static_ride_height_rear_mm: float,
+             air_density_kgpm3: float = 1.225, source: str = "") -> AeroMap:
+        """A map whose grids ``node_source`` computes when asked (:meth:`nodes`) or in full on first ordinary use.
+
+        The axes and scalars are checked now as :meth:`from_arrays` checks them; the grids when they come.
+        """
+        scalars = (air_density_kgpm3, static_ride_height_front_mm, static_ride_height_rear_mm)
+        if not all(math.isfinite(float(v)) for v in scalars) or not air_density_kgpm3 > 0:
+            raise ValueError(f"air density {air_density_kgpm3} and static ride heights must be finite, the density positive")
+        if not isinstance(node_source, NodeSource):
+            raise TypeError(f"node_source must have nodes() and grids(), got {type(node_source).__name__}")
+        checked = {}
+        for name, axis in zip(AXES, axes):
+            try:
+                checked[name] = _float_array(1)(np.ravel(axis))
+            except ValueError as error:
+                raise ValueError(f"{name}: {error}") from None
+        aero_map = cls.model_construct(set(cls.model_fields), **checked, air_density_kgpm3=float(air_density_kgpm3),
+                                       static_ride_height_front_mm=float(static_ride_height_front_mm),
+                                       static_ride_height_rear_mm=float(static_ride_height_rear_mm), source=str(source))
+        size = math.prod(aero_map.grid_shape)
+        aero_map._node_source = node_source
+        aero_map._node_values = np.zeros((len(GRIDS), size))
+        aero_map._node_known = np.zeros(size, dtype=bool)
+        return aero_map
+
+    @property
+    def grid_shape(self) -> tuple[int, int, int]:
+        """(speeds, front ride heights, rear ride heights): the shape of every grid."""
+        return tuple(self.__dict__[name].size for name in AXES)  # type: ignore[return-value]
+
+    @property
+    def is_lazy(self) -> bool:
+        """Whether the grids are still to be computed (built by :meth:`lazy` and not yet materialised)."""
+        return self._node_source is not None
+
+    def nodes(self, flat_indices: Any) -> np.ndarray:
+        """The :data:`GRIDS` at flat node indices (C order): an array [grid, index], computed once per node."""
+        flat = np.asarray(flat_indices, dtype=np.intp).ravel()
+        if self._node_source is None:
+            return np.stack([getattr(self, name).ravel()[flat] for name in GRIDS])
+        self.fill_nodes(flat)
+        assert self._node_values is not None
+        return self._node_values[:, flat]
+
+    def fill_nodes(self, flat_indices: np.ndarray) -> None:
+        """Compute the nodes of ``flat_indices`` not yet known, in one call of the source (nothing on a full map)."""
+        source, values, known = self._node_source, self._node_values, self._node_known
+        if source is None or values is None or known is None:
+            return
+        flat = np.asarray(flat_indices, dtype=np.intp).ravel()
+        missing = flat[~known[flat]]  # repeats are harmless: computed twice, the same values
+        if missing.size == 0:
+            return
+        computed = np.asarray(source.nodes(missing), dtype=float)
+        if computed.shape != (len(GRIDS), missing.size) or not np.isfinite(computed).all():
+            raise ValueError(f"the node source gave {computed.shape} values for {missing.size} nodes of {len(GRIDS)} grids, "
+                             "finite expected")
+        values[:, missing] = computed
+        known[missing] = True
+
+    def node_buffers(self) -> tuple[np.ndarray, np.ndarray]:
+        """The memo a simulator's kernel reads: values [grid, flat node] and the known mask, both read-only views.
+
+        :meth:`fill_nodes` fills them in place. A full map gives its grids and an all-true mask.
+        """
+        if self._node_values is None or self._node_known is None:
+            values = np.stack([getattr(self, name).ravel() for name in GRIDS])
+            known = np.ones(values.shape[1], dtype=bool)
+        else:
+            values, known = self._node_values.view(), self._node_known.view()
+        values.setflags(write=False)
+        known.setflags(write=False)
+        return values, known
+
+    def materialise(self) -> AeroMap:
+        """Compute the full grids of a lazy map now (checked as every map's), drop its source; this map."""
+        source = self._node_source
+        if source is None:
+            return self
+        grids, shape = source.grids(), self.grid_shape
+        checked = {}
+        for name in GRIDS:
+            try:
+                checked[name] = _float_array(3)(grids[name])
+            except ValueError as error:
+                raise ValueError(f"{name}: {error}") from None
+            if checked[name].shape != shape:
+                raise ValueError(f"{name} has shape {checked[name].shape}, expected {shape}")
+        self.__dict__.update(checked)
+        self._node_source = self._node_values = self._node_known = None
+        return self
+
+    if not TYPE_CHECKING:  # pydantic defines __getattr__ the same way (private attributes)
+        def __getattr__(self, name: str) -> Any:
+            if name in GRIDS:  # absent from __dict__: a lazy map's grid, materialised on first read
+                try:
+                    private = object.__getattribute__(self, "__pydantic_private__")
+                except AttributeError:  # not initialised yet (unpickling)
+                    private = None
+                if private and private.get("_node_source") is not None:
+                    return self.materialise().__dict__[name]
+            return super().__getattr__(name)
+
+    @model_serializer(mode="wrap")
+    def _serialise_in_full(self, handler: SerializerFunctionWrapHandler):  # also nested in another contract
+        return handler(self.materialise())
+
+    def __getstate__(self) -> dict[Any, Any]:  # another process gets the full map, never the source
+        self.materialise()
+        return super().__getstate__()
+
+    def __deepcopy__(self, memo: dict[int, Any] | None = None) -> AeroMap:
+        self.materialise()
+        return super().__deepcopy__(memo)
+
+    def __iter__(self):
+        self.materialise()
+        return super().__iter__()
+
+    def __repr_args__(self):
+        self.materialise()
+        return super().__repr_args__()
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, AeroMap):

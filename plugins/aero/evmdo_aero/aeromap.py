@@ -2,8 +2,11 @@
 
 The map is the surrogate evaluated on a speed x front x rear ride-height tensor grid in one
 batched call (:meth:`evmdo_aero.surrogate.AeroSurrogate.predict_grid`) and returned as the
-core's :class:`evmdo.contracts.AeroMap`. :func:`interpolate_map` is the reference trilinear
-interpolation of such a map, used by the tests to bound the interpolation error.
+core's :class:`evmdo.contracts.AeroMap`. ``lazy=True`` (what the subsystem hands the vehicle)
+builds the map on a :class:`SurrogateNodes` source instead: the lap simulator asks for the few
+nodes around its ride-height fixed point, and the grids are predicted in full only if
+something else reads them. :func:`interpolate_map` is the reference trilinear interpolation
+of such a map, used by the tests to bound the interpolation error.
 """
 
 from __future__ import annotations
@@ -13,9 +16,11 @@ from collections.abc import Mapping
 import numpy as np
 
 from evmdo.contracts import AeroMap
+from evmdo.contracts.aero_map import GRIDS
 
 from .settings import AeroSettings, load_settings
 from .standin import ELEMENTS
+from .kriging import GridNodes, StackedGrids
 from .surrogate import AeroSurrogate
 
 
@@ -24,19 +29,39 @@ def map_axes(settings: AeroSettings) -> tuple[np.ndarray, np.ndarray, np.ndarray
     return grid.speed_mps.values(), grid.ride_height_front_mm.values(), grid.ride_height_rear_mm.values()
 
 
-def build_aero_map(surrogate: AeroSurrogate, design: Mapping[str, float], settings: AeroSettings | None = None) -> AeroMap:
-    """The :class:`AeroMap` of ``design`` (the three angles) over the settings' grid."""
+class SurrogateNodes:
+    """The surrogate's grids of one design as an :class:`evmdo.contracts.NodeSource` (nodes on demand, or in full)."""
+
+    def __init__(self, grids: dict[str, GridNodes]):
+        self._grids = {name: grids[name] for name in GRIDS}  # the contract's order
+        self._stacked: StackedGrids | None = None
+
+    def nodes(self, flat_indices: np.ndarray) -> np.ndarray:
+        if self._stacked is None:
+            self._stacked = StackedGrids(list(self._grids.values()))
+        return self._stacked.at(np.unravel_index(np.asarray(flat_indices, dtype=np.intp), self._stacked.shape))
+
+    def grids(self) -> dict[str, np.ndarray]:
+        return {name: grid.grid() for name, grid in self._grids.items()}
+
+
+def build_aero_map(surrogate: AeroSurrogate, design: Mapping[str, float], settings: AeroSettings | None = None,
+                   lazy: bool = False) -> AeroMap:
+    """The :class:`AeroMap` of ``design`` (the three angles) over the settings' grid; ``lazy``: on a node source.
+
+    A lazy map materialises to the same grids as an eager one (the same predictions).
+    """
     settings = settings or load_settings()
     speed, front, rear = map_axes(settings)
     angles = [float(design[name]) for name in ELEMENTS]
+    scalars = dict(air_density_kgpm3=settings.air_density_kgpm3, static_ride_height_front_mm=settings.static_ride_height_front_mm,
+                   static_ride_height_rear_mm=settings.static_ride_height_rear_mm,
+                   source=f"evmdo-aero {surrogate.source}; design {dict(zip(ELEMENTS, angles))}")
+    if lazy:
+        return AeroMap.lazy((speed, front, rear), SurrogateNodes(surrogate.grid_nodes(angles, speed, front, rear)), **scalars)
     grids = surrogate.predict_grid(angles, speed, front, rear)
     # built from the arrays (checked with numpy): the simulator in this process reads them back as they are
-    return AeroMap.from_arrays(
-        (speed, front, rear), grids, air_density_kgpm3=settings.air_density_kgpm3,
-        static_ride_height_front_mm=settings.static_ride_height_front_mm,
-        static_ride_height_rear_mm=settings.static_ride_height_rear_mm,
-        source=f"evmdo-aero {surrogate.source}; design {dict(zip(ELEMENTS, angles))}",
-    )
+    return AeroMap.from_arrays((speed, front, rear), grids, **scalars)
 
 
 def interpolate_map(aero_map: AeroMap, name: str, speed_mps, ride_height_front_mm, ride_height_rear_mm) -> np.ndarray:

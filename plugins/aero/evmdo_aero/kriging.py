@@ -9,9 +9,12 @@ Kernels: smt's ``squar_exp`` and ``matern52``, both products of one factor per i
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from .contraction import blocked_dots, dgemm_blocks, tensor_nodes
 
 KERNELS = ("squar_exp", "matern52")
 TRENDS = ("constant", "linear", "quadratic")
@@ -156,6 +159,14 @@ class KrigingPredictor:
             kept[key] = (factors, axes_normalised)
         return kept[key]
 
+    def fixed_weight(self, fixed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The normalised ``fixed`` first inputs and gamma times their correlation factors (one weight per training point)."""
+        fixed_normalised = (np.asarray(fixed, float) - self.x_offset[:len(fixed)]) / self.x_scale[:len(fixed)]
+        weight = self.gamma.copy()
+        for k, value in enumerate(fixed_normalised):
+            weight *= correlation_factor(value - self.x_train_normalised[:, k], self.theta[k], self.corr)
+        return fixed_normalised, weight
+
     def predict_grid(self, fixed: np.ndarray, axes: list[np.ndarray]) -> np.ndarray:
         """Predictions on the tensor grid of ``axes`` (the last inputs) at ``fixed`` first inputs.
 
@@ -163,21 +174,120 @@ class KrigingPredictor:
         the product of one factor per fixed input and one vector per axis: the grid costs one
         contraction instead of a distance matrix over every grid point.
         """
-        n_fixed = len(fixed)
-        fixed_normalised = (np.asarray(fixed, float) - self.x_offset[:n_fixed]) / self.x_scale[:n_fixed]
-        weight = self.gamma.copy()
-        for k, value in enumerate(fixed_normalised):
-            weight *= correlation_factor(value - self.x_train_normalised[:, k], self.theta[k], self.corr)
-        factors, axes_normalised = self._axis_factors(n_fixed, axes)
-        # broadcast all axes but the last, then one matrix product over the training points
-        partial = weight
-        for factor in factors[:-1]:
+        return self.grid_nodes(fixed, axes).grid()
+
+    def grid_nodes(self, fixed: np.ndarray, axes: list[np.ndarray]) -> GridNodes:
+        """The tensor grid of :meth:`predict_grid`, to evaluate at chosen nodes or in full."""
+        fixed_normalised, weight = self.fixed_weight(fixed)
+        factors, axes_normalised = self._axis_factors(len(fixed_normalised), axes)
+        return GridNodes(self, fixed_normalised, weight, factors, axes_normalised)
+
+
+@dataclass(frozen=True)
+class GridNodes:
+    """One predictor's tensor grid at fixed first inputs: :meth:`grid` in full, :meth:`at` any nodes.
+
+    Both give the same values bit for bit: the same trend and weights, and the nodes' sums over
+    the training points in the order of the grid's matrix product (:mod:`evmdo_aero.contraction`,
+    which verifies that order on this machine once; where it cannot, :meth:`at` reads the full grid).
+    """
+
+    predictor: KrigingPredictor
+    fixed_normalised: np.ndarray
+    weight: np.ndarray
+    factors: list[np.ndarray]
+    axes_normalised: list[np.ndarray]
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return tuple(len(axis) for axis in self.axes_normalised)
+
+    def _partial(self) -> np.ndarray:
+        """The weights times every axis factor but the last, one row per node of the other axes (rows x training points)."""
+        partial = self.weight
+        for factor in self.factors[:-1]:
             partial = partial[..., None, :] * factor
-        shape = tuple(len(axis) for axis in axes)
-        correlated = (partial.reshape(-1, len(weight)) @ factors[-1].T).reshape(shape)
-        # the trend's terms broadcast (scalars for the fixed inputs, one array axis per grid axis): the
-        # same products in the same order as on full grids, without building them (a constant trend is a scalar)
-        axes_broadcast = [normalised.reshape([-1 if j == k else 1 for j in range(len(axes))])
-                          for k, normalised in enumerate(axes_normalised)]
-        trend = self._trend(list(fixed_normalised) + axes_broadcast)
-        return self.y_mean + self.y_std * (trend + correlated)
+        return partial.reshape(-1, len(self.weight))
+
+    def grid(self) -> np.ndarray:
+        """Predictions on the whole grid (what :meth:`KrigingPredictor.predict_grid` returns)."""
+        full = self.__dict__.get("_grid")
+        if full is None:
+            # broadcast all axes but the last, then one matrix product over the training points
+            correlated = (self._partial() @ self.factors[-1].T).reshape(self.shape)
+            # the trend's terms broadcast (scalars for the fixed inputs, one array axis per grid axis): the
+            # same products in the same order as on full grids, without building them (a constant trend is a scalar)
+            count = len(self.axes_normalised)
+            axes_broadcast = [normalised.reshape([-1 if j == k else 1 for j in range(count)])
+                              for k, normalised in enumerate(self.axes_normalised)]
+            full = self._predicted(axes_broadcast, correlated)
+            full.setflags(write=False)
+            self.__dict__["_grid"] = full  # frozen dataclass: a memo, not state
+        return full
+
+    def _blocks(self) -> np.ndarray | None:
+        """The grid product's summation blocks on this machine (found on the first grid of this shape), or None."""
+        return dgemm_blocks(math.prod(self.shape[:-1]), self.factors[-1], self._partial)
+
+    def at(self, indices: tuple[np.ndarray, ...]) -> np.ndarray:
+        """Predictions at the nodes ``indices`` (one integer array per axis, as ``np.unravel_index`` gives)."""
+        blocks = self._blocks() if "_grid" not in self.__dict__ else None
+        if blocks is None:  # no node order on this machine, or the grid is there anyway
+            return self.grid()[tuple(indices)]
+        if len(self.factors) == 3:  # an aero map's grid: compiled
+            correlated = tensor_nodes(self.weight[None], tuple(factor[None] for factor in self.factors), indices, blocks)[0]
+        else:
+            transposed = [np.ascontiguousarray(factor.T) for factor in self.factors]
+            rows = self.weight[:, None] * transposed[0][:, indices[0]]  # the grid's products, node by node, transposed
+            for factor, index in zip(transposed[1:-1], indices[1:-1]):
+                rows *= factor[:, index]
+            correlated = blocked_dots(rows, transposed[-1][:, indices[-1]], blocks)
+        return self._predicted([normalised[index] for normalised, index in zip(self.axes_normalised, indices)], correlated)
+
+    def constant_trend(self) -> float | None:
+        """The trend where it is one number (a constant trend), exactly as the grid adds it; else None."""
+        if self.predictor.poly != "constant":
+            return None
+        return self.predictor._trend(list(self.fixed_normalised))
+
+    def _predicted(self, axes_values: list[np.ndarray], correlated: np.ndarray) -> np.ndarray:
+        predictor = self.predictor
+        trend = predictor._trend(list(self.fixed_normalised) + axes_values)
+        return predictor.y_mean + predictor.y_std * (trend + correlated)
+
+
+_STACKED: dict[tuple[int, ...], tuple[list[np.ndarray], tuple[np.ndarray, ...]]] = {}
+
+
+class StackedGrids:
+    """Several outputs' grids of one design and shape, evaluated together at nodes (:meth:`at`).
+
+    One compiled call for all of them where they can (three axes, constant trends, a node order
+    on this machine), else each grid's :meth:`GridNodes.at`: the same values either way.
+    """
+
+    def __init__(self, grids: list[GridNodes]):
+        self.grids = grids
+        self.shape = grids[0].shape
+        self._compiled: tuple | None = None
+        trends = [grid.constant_trend() for grid in grids]
+        if all(len(g.factors) == 3 and g.shape == self.shape for g in grids) and all(t is not None for t in trends):
+            blocks = grids[0]._blocks()
+            if blocks is not None:
+                key = tuple(id(factor) for grid in grids for factor in grid.factors)  # the predictors' kept axis factors
+                if key not in _STACKED:
+                    if len(_STACKED) >= AXIS_FACTOR_GRIDS:
+                        _STACKED.clear()
+                    factors = [factor for grid in grids for factor in grid.factors]  # held: their ids stay theirs
+                    _STACKED[key] = (factors, tuple(np.stack([grid.factors[k] for grid in grids]) for k in range(3)))
+                self._compiled = (np.stack([grid.weight for grid in grids]), _STACKED[key][1], blocks,
+                                  np.array([grid.predictor.y_mean for grid in grids])[:, None],
+                                  np.array([grid.predictor.y_std for grid in grids])[:, None],
+                                  np.array(trends, dtype=float)[:, None])
+
+    def at(self, indices: tuple[np.ndarray, ...]) -> np.ndarray:
+        """The grids at the nodes ``indices`` (one index array per axis): one row per grid."""
+        if self._compiled is None:
+            return np.stack([grid.at(indices) for grid in self.grids])
+        weights, factors, blocks, y_mean, y_std, trend = self._compiled
+        return y_mean + y_std * (trend + tensor_nodes(weights, factors, indices, blocks))

@@ -165,4 +165,5 @@ class AeroSubsystem(Subsystem):
             return None
         design = self.check_design(evaluation.design)
         angles = {n: float(design[n]) for n in ELEMENTS}
-        return VehicleContribution(role=ROLE_AERO, aero_map=build_aero_map(self.surrogate, angles))
+        # lazy: the lap simulator computes only the map nodes it reads; anything else sees the full map
+        return VehicleContribution(role=ROLE_AERO, aero_map=build_aero_map(self.surrogate, angles, lazy=True))

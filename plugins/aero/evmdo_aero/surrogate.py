@@ -30,7 +30,7 @@ import numpy as np
 from evmdo.errors import InputError, PluginError
 
 from .doe import INPUTS, OUTPUTS, read_doe
-from .kriging import KERNELS, TRENDS, KrigingPredictor, condition_kriging
+from .kriging import KERNELS, TRENDS, GridNodes, KrigingPredictor, condition_kriging
 
 FORMAT = "evmdo-aero-surrogate/1"
 PACKAGED_JSON = Path(__file__).parent / "data" / "surrogate.json"
@@ -96,6 +96,11 @@ class AeroSurrogate:
         """Outputs of one design over the speed x front x rear ride-height tensor grid."""
         axes = [np.asarray(speed_mps, float), np.asarray(ride_height_front_mm, float), np.asarray(ride_height_rear_mm, float)]
         return {name: p.predict_grid(np.asarray(angles_deg, float), axes) for name, p in self.predictors.items()}
+
+    def grid_nodes(self, angles_deg, speed_mps, ride_height_front_mm, ride_height_rear_mm) -> dict[str, GridNodes]:
+        """The grids of :meth:`predict_grid`, per output, to evaluate at chosen nodes or in full."""
+        axes = [np.asarray(speed_mps, float), np.asarray(ride_height_front_mm, float), np.asarray(ride_height_rear_mm, float)]
+        return {name: p.grid_nodes(np.asarray(angles_deg, float), axes) for name, p in self.predictors.items()}
 
 
 def surrogate_path(path: str | Path | None = None) -> Path:

@@ -91,11 +91,15 @@ def solve_aero_table(aero_map: AeroMap, chassis: ChassisParameters, speed_mps: n
     added_drag = sum(item.drag_area_m2 for item in increments)
     added_lift = sum(item.downforce_area_m2 for item in increments)
     added_front = sum(item.downforce_area_m2 * item.front_downforce_share for item in increments)
-    speed_axis, front_axis, rear_axis, lift, drag, share = aero_map.arrays()
-    axes = (speed_axis, front_axis, rear_axis)
     rate_front = axle_heave_rate(chassis.heave_spring_stiffness_front_Npm, chassis.heave_motion_ratio_front)
     rate_rear = axle_heave_rate(chassis.heave_spring_stiffness_rear_Npm, chassis.heave_motion_ratio_rear)
     q = 0.5 * aero_map.air_density_kgpm3 * speed_mps**2
+    if compiled and aero_map.is_lazy:  # only the nodes the fixed point reads are computed
+        front, rear, map_lift, map_drag, front_share = _on_nodes(aero_map, np.ascontiguousarray(speed_mps, dtype=float), q,
+                                                                 rate_front, rate_rear, float(added_front), float(added_lift))
+        return _table(aero_map, speed_mps, front, rear, map_lift, map_drag, front_share, added_drag, added_lift, added_front)
+    speed_axis, front_axis, rear_axis, lift, drag, share = aero_map.arrays()
+    axes = (speed_axis, front_axis, rear_axis)
     iterations = 1 if lift.shape[1] == lift.shape[2] == share.shape[1] == share.shape[2] == 1 else FIXED_POINT_ITERATIONS
     if compiled and lift.shape == drag.shape == share.shape:
         from .kernel_aero import aero_table
@@ -111,6 +115,11 @@ def solve_aero_table(aero_map: AeroMap, chassis: ChassisParameters, speed_mps: n
         map_lift = interpolate_map(lift, axes, speed_mps, front, rear)
         front_share = interpolate_map(share, axes, speed_mps, front, rear)
         map_drag = interpolate_map(drag, axes, speed_mps, front, rear)
+    return _table(aero_map, speed_mps, front, rear, map_lift, map_drag, front_share, added_drag, added_lift, added_front)
+
+
+def _table(aero_map, speed_mps, front, rear, map_lift, map_drag, front_share, added_drag, added_lift, added_front) -> AeroTable:
+    """The table of the map's coefficients at the converged ride heights plus the increments."""
     total_lift = map_lift + added_lift
     if added_lift != 0.0 or added_front != 0.0:
         with np.errstate(divide="ignore", invalid="ignore"):  # no downforce at all: the share is immaterial
@@ -119,6 +128,27 @@ def solve_aero_table(aero_map: AeroMap, chassis: ChassisParameters, speed_mps: n
                      drag_area_m2=map_drag + added_drag,
                      front_share=front_share,
                      ride_height_front_mm=front, ride_height_rear_mm=rear, air_density_kgpm3=aero_map.air_density_kgpm3)
+
+
+def _on_nodes(aero_map: AeroMap, speed_mps, q, rate_front, rate_rear, added_front, added_lift):
+    """The compiled fixed point on a lazy map: the kernel stops for the cell corners it lacks, the map computes them."""
+    from .kernel_aero import aero_table_on_nodes
+
+    shape = aero_map.grid_shape
+    axes = np.concatenate([aero_map.speed_mps, aero_map.ride_height_front_mm, aero_map.ride_height_rear_mm])
+    iterations = 1 if shape[1] == shape[2] == 1 else FIXED_POINT_ITERATIONS
+    values, known = aero_map.node_buffers()
+    count = speed_mps.size
+    front = np.full(count, float(aero_map.static_ride_height_front_mm))
+    rear = np.full(count, float(aero_map.static_ride_height_rear_mm))
+    progress, missing = np.zeros(2, dtype=np.int64), np.empty(8 * count, dtype=np.int64)
+    lift, drag, share = np.empty(count), np.empty(count), np.empty(count)
+    while needed := aero_table_on_nodes(axes, shape, values.reshape(-1), known, speed_mps, q,
+                                        float(aero_map.static_ride_height_front_mm), float(aero_map.static_ride_height_rear_mm),
+                                        rate_front, rate_rear, added_front, added_lift, iterations, FIXED_POINT_TOLERANCE_MM,
+                                        front, rear, progress, missing, lift, drag, share):
+        aero_map.fill_nodes(missing[:needed])
+    return front, rear, lift, drag, share
 
 
 def _ride_heights(aero_map: AeroMap, axes, lift, share, speed_mps, q, rate_front, rate_rear, added_front, added_lift,

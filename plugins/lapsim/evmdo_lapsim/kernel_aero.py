@@ -85,3 +85,78 @@ def aero_table(flat, shape, speeds, q, static_front, static_rear, rate_front, ra
         drag[s] = _trilinear(flat, drag_at, shape, at_speed, at_front, at_rear)
         share[s] = _trilinear(flat, share_at, shape, at_speed, at_front, at_rear)
     return front, rear, lift, drag, share
+
+
+@njit(inline=True)
+def _missing_corners(values_known, shape, speed_weights, front_weights, rear_weights, missing, count):
+    """Append the flat indices of the cell's corners not yet known to ``missing`` (from ``count``); the new count."""
+    front_count, rear_count = shape[1], shape[2]
+    for ii in (speed_weights[0], speed_weights[1]):
+        for jj in (front_weights[0], front_weights[1]):
+            for kk in (rear_weights[0], rear_weights[1]):
+                node = (ii * front_count + jj) * rear_count + kk
+                if not values_known[node]:
+                    missing[count] = node
+                    count += 1
+    return count
+
+
+@njit
+def aero_table_on_nodes(axes, shape, values, known, speeds, q, static_front, static_rear, rate_front, rate_rear,
+                        added_front, added_lift, iterations, tolerance, front, rear, progress, missing, lift, drag, share):
+    """:func:`aero_table` on a map known only at some nodes: stops when it needs others, resumes where it stopped.
+
+    ``axes``: the three axes, flat; ``values``: lift, drag and share at every node, flat (grid after
+    grid), read only where ``known``. State between calls: ``front``/``rear`` (ride heights, start
+    static) and ``progress`` ([iterations done, 1 once converged]). Before each iteration (all its
+    interpolation cells are fixed by the ride heights it starts from) and before the final
+    coefficients, the cells' unknown corners go to ``missing`` and their count is returned: the
+    caller fills them and calls again. 0 means done: ``lift``, ``drag``, ``share`` hold the result.
+    The arithmetic is :func:`aero_table`'s, value for value.
+    """
+    speed_count, front_count, rear_count = shape
+    front_at, rear_at = speed_count, speed_count + front_count
+    size = speed_count * front_count * rear_count
+    drag_at, share_at = size, 2 * size
+    count = speeds.size
+    damping = 1.0 if iterations == 1 else 0.5
+    new_front, new_rear = np.empty(count), np.empty(count)
+    while progress[1] == 0 and progress[0] < iterations:
+        needed = 0
+        for s in range(count):
+            needed = _missing_corners(known, shape, _weights(axes, 0, speed_count, speeds[s]),
+                                      _weights(axes, front_at, front_count, front[s]),
+                                      _weights(axes, rear_at, rear_count, rear[s]), missing, needed)
+        if needed:
+            return needed
+        change = 0.0
+        for s in range(count):
+            at_speed = _weights(axes, 0, speed_count, speeds[s])
+            at_front, at_rear = _weights(axes, front_at, front_count, front[s]), _weights(axes, rear_at, rear_count, rear[s])
+            downforce = q[s] * _trilinear(values, 0, shape, at_speed, at_front, at_rear)
+            front_share = _trilinear(values, share_at, shape, at_speed, at_front, at_rear)
+            new_front[s] = (static_front - 1000.0 * downforce * front_share / rate_front
+                            - 1000.0 * q[s] * added_front / rate_front)
+            new_rear[s] = (static_rear - 1000.0 * downforce * (1 - front_share) / rate_rear
+                           - 1000.0 * q[s] * (added_lift - added_front) / rate_rear)
+            change = max(change, abs(new_front[s] - front[s]), abs(new_rear[s] - rear[s]))
+        for s in range(count):
+            front[s] += damping * (new_front[s] - front[s])
+            rear[s] += damping * (new_rear[s] - rear[s])
+        progress[0] += 1
+        if change < tolerance:
+            progress[1] = 1
+    needed = 0
+    for s in range(count):
+        needed = _missing_corners(known, shape, _weights(axes, 0, speed_count, speeds[s]),
+                                  _weights(axes, front_at, front_count, front[s]),
+                                  _weights(axes, rear_at, rear_count, rear[s]), missing, needed)
+    if needed:
+        return needed
+    for s in range(count):
+        at_speed = _weights(axes, 0, speed_count, speeds[s])
+        at_front, at_rear = _weights(axes, front_at, front_count, front[s]), _weights(axes, rear_at, rear_count, rear[s])
+        lift[s] = _trilinear(values, 0, shape, at_speed, at_front, at_rear)
+        drag[s] = _trilinear(values, drag_at, shape, at_speed, at_front, at_rear)
+        share[s] = _trilinear(values, share_at, shape, at_speed, at_front, at_rear)
+    return 0
