@@ -1,7 +1,6 @@
 """The evmdo contracts (pydantic v2): everything that crosses a plugin boundary."""
 
 from .aero_map import NodeSource
-
 from .competition import (
     TRACK_EVENTS,
     Competition,

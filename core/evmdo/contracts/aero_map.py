@@ -190,7 +190,8 @@ class AeroMap(Contract):
     @property
     def grid_shape(self) -> tuple[int, int, int]:
         """(speeds, front ride heights, rear ride heights): the shape of every grid."""
-        return tuple(self.__dict__[name].size for name in AXES)  # type: ignore[return-value]
+        speed, front, rear = (self.__dict__[name].size for name in AXES)
+        return speed, front, rear
 
     @property
     def is_lazy(self) -> bool:
@@ -212,7 +213,7 @@ class AeroMap(Contract):
         if source is None or values is None or known is None:
             return
         flat = np.asarray(flat_indices, dtype=np.intp).ravel()
-        missing = flat[~known[flat]]  # repeats are harmless: computed twice, the same values
+        missing = np.unique(flat[~known[flat]])  # a simulator asks for shared cell corners many times over
         if missing.size == 0:
             return
         computed = np.asarray(source.nodes(missing), dtype=float)

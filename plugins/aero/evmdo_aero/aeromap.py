@@ -18,9 +18,9 @@ import numpy as np
 from evmdo.contracts import AeroMap
 from evmdo.contracts.aero_map import GRIDS
 
+from .kriging import GridNodes, StackedGrids
 from .settings import AeroSettings, load_settings
 from .standin import ELEMENTS
-from .kriging import GridNodes, StackedGrids
 from .surrogate import AeroSurrogate
 
 
@@ -54,14 +54,15 @@ def build_aero_map(surrogate: AeroSurrogate, design: Mapping[str, float], settin
     settings = settings or load_settings()
     speed, front, rear = map_axes(settings)
     angles = [float(design[name]) for name in ELEMENTS]
+    source = f"evmdo-aero {surrogate.source}; design {dict(zip(ELEMENTS, angles))}"
     scalars = dict(air_density_kgpm3=settings.air_density_kgpm3, static_ride_height_front_mm=settings.static_ride_height_front_mm,
-                   static_ride_height_rear_mm=settings.static_ride_height_rear_mm,
-                   source=f"evmdo-aero {surrogate.source}; design {dict(zip(ELEMENTS, angles))}")
+                   static_ride_height_rear_mm=settings.static_ride_height_rear_mm)
     if lazy:
-        return AeroMap.lazy((speed, front, rear), SurrogateNodes(surrogate.grid_nodes(angles, speed, front, rear)), **scalars)
+        nodes = SurrogateNodes(surrogate.grid_nodes(angles, speed, front, rear))
+        return AeroMap.lazy((speed, front, rear), nodes, **scalars, source=source)
     grids = surrogate.predict_grid(angles, speed, front, rear)
     # built from the arrays (checked with numpy): the simulator in this process reads them back as they are
-    return AeroMap.from_arrays((speed, front, rear), grids, **scalars)
+    return AeroMap.from_arrays((speed, front, rear), grids, **scalars, source=source)
 
 
 def interpolate_map(aero_map: AeroMap, name: str, speed_mps, ride_height_front_mm, ride_height_rear_mm) -> np.ndarray:

@@ -20,7 +20,7 @@ import numpy as np
 
 try:
     import numba
-    from llvmlite import ir
+    from llvmlite import ir  # type: ignore[import-untyped]
     from numba.core import cgutils
     from numba.extending import intrinsic
 except ImportError:  # no node path: lazy maps compute their grids in full

@@ -235,7 +235,8 @@ class GridNodes:
         if blocks is None:  # no node order on this machine, or the grid is there anyway
             return self.grid()[tuple(indices)]
         if len(self.factors) == 3:  # an aero map's grid: compiled
-            correlated = tensor_nodes(self.weight[None], tuple(factor[None] for factor in self.factors), indices, blocks)[0]
+            first, second, last = (factor[None] for factor in self.factors)
+            correlated = tensor_nodes(self.weight[None], (first, second, last), indices, blocks)[0]
         else:
             transposed = [np.ascontiguousarray(factor.T) for factor in self.factors]
             rows = self.weight[:, None] * transposed[0][:, indices[0]]  # the grid's products, node by node, transposed
@@ -256,7 +257,7 @@ class GridNodes:
         return predictor.y_mean + predictor.y_std * (trend + correlated)
 
 
-_STACKED: dict[tuple[int, ...], tuple[list[np.ndarray], tuple[np.ndarray, ...]]] = {}
+_STACKED: dict[tuple[int, ...], tuple[list[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]] = {}
 
 
 class StackedGrids:
@@ -279,7 +280,8 @@ class StackedGrids:
                     if len(_STACKED) >= AXIS_FACTOR_GRIDS:
                         _STACKED.clear()
                     factors = [factor for grid in grids for factor in grid.factors]  # held: their ids stay theirs
-                    _STACKED[key] = (factors, tuple(np.stack([grid.factors[k] for grid in grids]) for k in range(3)))
+                    first, second, last = (np.stack([grid.factors[k] for grid in grids]) for k in range(3))
+                    _STACKED[key] = (factors, (first, second, last))
                 self._compiled = (np.stack([grid.weight for grid in grids]), _STACKED[key][1], blocks,
                                   np.array([grid.predictor.y_mean for grid in grids])[:, None],
                                   np.array([grid.predictor.y_std for grid in grids])[:, None],

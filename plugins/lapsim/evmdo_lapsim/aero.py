@@ -141,12 +141,14 @@ def _on_nodes(aero_map: AeroMap, speed_mps, q, rate_front, rate_rear, added_fron
     count = speed_mps.size
     front = np.full(count, float(aero_map.static_ride_height_front_mm))
     rear = np.full(count, float(aero_map.static_ride_height_rear_mm))
-    progress, missing = np.zeros(2, dtype=np.int64), np.empty(8 * count, dtype=np.int64)
+    target_front, target_rear = np.full(count, np.nan), np.full(count, np.nan)
+    constants = np.array([aero_map.static_ride_height_front_mm, aero_map.static_ride_height_rear_mm, rate_front, rate_rear,
+                          added_front, added_lift, FIXED_POINT_TOLERANCE_MM], dtype=float)
+    progress, missing = np.zeros(2, dtype=np.int64), np.empty(8 * (1 + 4) * count, dtype=np.int64)
     lift, drag, share = np.empty(count), np.empty(count), np.empty(count)
-    while needed := aero_table_on_nodes(axes, shape, values.reshape(-1), known, speed_mps, q,
-                                        float(aero_map.static_ride_height_front_mm), float(aero_map.static_ride_height_rear_mm),
-                                        rate_front, rate_rear, added_front, added_lift, iterations, FIXED_POINT_TOLERANCE_MM,
-                                        front, rear, progress, missing, lift, drag, share):
+    flat_values = values.reshape(-1)
+    while needed := aero_table_on_nodes(axes, shape, flat_values, known, speed_mps, q, constants, iterations, front, rear,
+                                        target_front, target_rear, progress, missing, lift, drag, share):
         aero_map.fill_nodes(missing[:needed])
     return front, rear, lift, drag, share
 

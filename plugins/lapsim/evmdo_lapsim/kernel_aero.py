@@ -101,58 +101,74 @@ def _missing_corners(values_known, shape, speed_weights, front_weights, rear_wei
     return count
 
 
+@njit(inline=True)
+def _missing_at(axes, shape, known, speed, front, rear, missing, count):
+    """:func:`_missing_corners` of the cell at (speed, front, rear)."""
+    speed_count, front_count, rear_count = shape
+    return _missing_corners(known, shape, _weights(axes, 0, speed_count, speed),
+                            _weights(axes, speed_count, front_count, front),
+                            _weights(axes, speed_count + front_count, rear_count, rear), missing, count)
+
+
+#: Where the damped iteration heads from ride heights x towards their last target T: x + (T - x) times these.
+PREFETCH_FRACTIONS = (0.5, 0.75, 0.875, 1.0)
+
+
 @njit
-def aero_table_on_nodes(axes, shape, values, known, speeds, q, static_front, static_rear, rate_front, rate_rear,
-                        added_front, added_lift, iterations, tolerance, front, rear, progress, missing, lift, drag, share):
+def aero_table_on_nodes(axes, shape, values, known, speeds, q, constants, iterations, front, rear, target_front,
+                        target_rear, progress, missing, lift, drag, share):
     """:func:`aero_table` on a map known only at some nodes: stops when it needs others, resumes where it stopped.
 
     ``axes``: the three axes, flat; ``values``: lift, drag and share at every node, flat (grid after
-    grid), read only where ``known``. State between calls: ``front``/``rear`` (ride heights, start
-    static) and ``progress`` ([iterations done, 1 once converged]). Before each iteration (all its
-    interpolation cells are fixed by the ride heights it starts from) and before the final
-    coefficients, the cells' unknown corners go to ``missing`` and their count is returned: the
-    caller fills them and calls again. 0 means done: ``lift``, ``drag``, ``share`` hold the result.
-    The arithmetic is :func:`aero_table`'s, value for value.
+    grid), read only where ``known``; ``constants``: static front and rear ride heights, heave
+    rates front and rear, the increments' front and total downforce areas, the tolerance. State
+    between calls: ``front``/``rear`` (ride heights, start static), ``target_front``/``target_rear``
+    (the last undamped targets, NaN before the first iteration) and ``progress`` ([iterations done,
+    1 once converged]). Before each iteration (all its interpolation cells are fixed by the ride
+    heights it starts from) and before the final coefficients, the cells' unknown corners go to
+    ``missing`` and their count is returned: the caller fills them and calls again (with them, the
+    corners of the cells the iteration heads for, to save calls: whether known or not changes no
+    value). 0 means done: ``lift``, ``drag``, ``share`` hold the result. The arithmetic is
+    :func:`aero_table`'s, value for value.
     """
+    static_front, static_rear, rate_front, rate_rear = constants[0], constants[1], constants[2], constants[3]
+    added_front, added_lift, tolerance = constants[4], constants[5], constants[6]
     speed_count, front_count, rear_count = shape
     front_at, rear_at = speed_count, speed_count + front_count
     size = speed_count * front_count * rear_count
     drag_at, share_at = size, 2 * size
     count = speeds.size
     damping = 1.0 if iterations == 1 else 0.5
-    new_front, new_rear = np.empty(count), np.empty(count)
-    while progress[1] == 0 and progress[0] < iterations:
+    while True:
         needed = 0
         for s in range(count):
-            needed = _missing_corners(known, shape, _weights(axes, 0, speed_count, speeds[s]),
-                                      _weights(axes, front_at, front_count, front[s]),
-                                      _weights(axes, rear_at, rear_count, rear[s]), missing, needed)
+            needed = _missing_at(axes, shape, known, speeds[s], front[s], rear[s], missing, needed)
         if needed:
+            for s in range(count):
+                if not np.isnan(target_front[s]):
+                    for fraction in PREFETCH_FRACTIONS:
+                        needed = _missing_at(axes, shape, known, speeds[s], front[s] + fraction * (target_front[s] - front[s]),
+                                             rear[s] + fraction * (target_rear[s] - rear[s]), missing, needed)
             return needed
+        if progress[1] == 1 or progress[0] >= iterations:
+            break
         change = 0.0
         for s in range(count):
             at_speed = _weights(axes, 0, speed_count, speeds[s])
             at_front, at_rear = _weights(axes, front_at, front_count, front[s]), _weights(axes, rear_at, rear_count, rear[s])
             downforce = q[s] * _trilinear(values, 0, shape, at_speed, at_front, at_rear)
             front_share = _trilinear(values, share_at, shape, at_speed, at_front, at_rear)
-            new_front[s] = (static_front - 1000.0 * downforce * front_share / rate_front
-                            - 1000.0 * q[s] * added_front / rate_front)
-            new_rear[s] = (static_rear - 1000.0 * downforce * (1 - front_share) / rate_rear
-                           - 1000.0 * q[s] * (added_lift - added_front) / rate_rear)
-            change = max(change, abs(new_front[s] - front[s]), abs(new_rear[s] - rear[s]))
+            target_front[s] = (static_front - 1000.0 * downforce * front_share / rate_front
+                               - 1000.0 * q[s] * added_front / rate_front)
+            target_rear[s] = (static_rear - 1000.0 * downforce * (1 - front_share) / rate_rear
+                              - 1000.0 * q[s] * (added_lift - added_front) / rate_rear)
+            change = max(change, abs(target_front[s] - front[s]), abs(target_rear[s] - rear[s]))
         for s in range(count):
-            front[s] += damping * (new_front[s] - front[s])
-            rear[s] += damping * (new_rear[s] - rear[s])
+            front[s] += damping * (target_front[s] - front[s])
+            rear[s] += damping * (target_rear[s] - rear[s])
         progress[0] += 1
         if change < tolerance:
             progress[1] = 1
-    needed = 0
-    for s in range(count):
-        needed = _missing_corners(known, shape, _weights(axes, 0, speed_count, speeds[s]),
-                                  _weights(axes, front_at, front_count, front[s]),
-                                  _weights(axes, rear_at, rear_count, rear[s]), missing, needed)
-    if needed:
-        return needed
     for s in range(count):
         at_speed = _weights(axes, 0, speed_count, speeds[s])
         at_front, at_rear = _weights(axes, front_at, front_count, front[s]), _weights(axes, rear_at, rear_count, rear[s])
