@@ -17,6 +17,10 @@ none`` skips it): the same probes run in subprocesses under REV's interpreter (b
   the gear trains (``GeartrainSubsystem.solve/evaluate/vehicle_contribution``) and the lap simulation
   (``LapSim.simulate``), which other work owns: what the aero map, the accumulator, the protocol,
   the ATC loop, the contracts and the scoring cost. Goal: rest <= 0.5 ms.
+
+``--lazy`` (also printed after the timings above): a random design's aero share of an evaluation,
+its map and the lap simulator's ride-height table, with the eager map and with the lazy one (the
+nodes the fixed point reads, nothing more), alternating in one probe. Goal: <= 0.3 ms.
 """
 
 from __future__ import annotations
@@ -77,6 +81,33 @@ for point in points[1:]:
     cpu.append(time.process_time() - c); rest.append(cpu[-1] - excluded[0])
 print(json.dumps({"cpu_ms": 1e3 * statistics.median(cpu), "rest_ms": 1e3 * statistics.median(rest)}))
 """
+
+LAZY_PROBE = """
+import os; os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+import json, random, statistics, sys, time
+import numpy as np
+from evmdo_aero.aeromap import build_aero_map
+from evmdo_aero.surrogate import AeroSurrogate
+from evmdo_lapsim.aero import solve_aero_table
+from evmdo_lapsim.parameters import chassis_parameters
+surrogate, chassis, rng = AeroSurrogate.load(), chassis_parameters(), random.Random(1)
+speeds = np.linspace(0.0, 1.05 * 30.514, 34)  # the baseline's table: 1 m/s steps to 105 % of its top speed
+designs = [{name: rng.uniform(-4.0, 4.0) for name in ("alpha_f3_deg", "alpha_r2_deg", "alpha_r3_deg")} for _ in range(int(sys.argv[1]))]
+for lazy in (False, True):  # compile and warm both
+    solve_aero_table(build_aero_map(surrogate, designs[0], lazy=lazy), chassis, speeds, compiled=True)
+times = {"eager_ms": [], "lazy_ms": [], "lazy_map_ms": []}
+for design in designs[1:]:  # alternating: the same load for both
+    for key, lazy in (("eager_ms", False), ("lazy_ms", True)):
+        c = time.process_time()
+        aero_map = build_aero_map(surrogate, design, lazy=lazy)
+        built = time.process_time()
+        solve_aero_table(aero_map, chassis, speeds, compiled=True)
+        times[key].append(time.process_time() - c)
+        if lazy:
+            times["lazy_map_ms"].append(built - c)
+print(json.dumps({key: 1e3 * statistics.median(values) for key, values in times.items()}))
+"""
+LAZY_GOAL_MS = 0.3
 
 STUDIES = ("examples/studies/all_events_battery2.yaml", "examples/studies/vehicle_problem.yaml")
 REST_GOAL_MS = 0.5
@@ -168,13 +199,32 @@ def against(revision: str, repeats: int, calls: int) -> None:
     print(f"load at end {os.getloadavg()[0]:.1f}")
 
 
+def lazy_rows(repeats: int, calls: int) -> None:
+    """Issue 13: a design's aero share of an evaluation, map + ride-height table, eager against lazy, in one probe."""
+    from bench_speed import probe
+
+    runs = [probe(Path(sys.executable), LAZY_PROBE, str(calls)) for _ in range(repeats)]
+    eager, lazy = (statistics.median(run[key] for run in runs) for key in ("eager_ms", "lazy_ms"))
+    built = statistics.median(run["lazy_map_ms"] for run in runs)
+    print(f"\nissue 13, lazy aero map: map + ride-height table per random design, CPU, medians of {repeats} probes of "
+          f"{calls} designs (eager and lazy alternating); load {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    print("| path | eager map | lazy map | ratio |\n|---|---|---|---|")
+    print(f"| map + table | {eager:.3f} ms | {lazy:.3f} ms | {eager / lazy:.1f}x | goal <= {LAZY_GOAL_MS} ms: "
+          f"{'met' if lazy <= LAZY_GOAL_MS else 'MISSED'}")
+    print(f"| of which building the lazy map | | {built:.3f} ms | |")
+
+
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--against", default="72ab83c", help="revision to compare with (issue 13), or 'none'")
     parser.add_argument("--repeats", type=int, default=3, help="probe pairs per row")
     parser.add_argument("--calls", type=int, default=60, help="maps or evaluations per probe")
     parser.add_argument("--only-against", action="store_true", help="skip the load/predict/map timings above")
+    parser.add_argument("--lazy", action="store_true", help="only the lazy aero map's row (eager against lazy, this tree)")
     arguments = parser.parse_args()
+    if arguments.lazy:
+        lazy_rows(arguments.repeats, arguments.calls)
+        raise SystemExit(0)
     if arguments.only_against:
         against(arguments.against, arguments.repeats, arguments.calls)
         raise SystemExit(0)
@@ -191,5 +241,6 @@ if __name__ == "__main__":
     for name in outcome["holdout_rmse_percent_of_range"]:
         print(f"hold-out {name:24s} rms {outcome['holdout_rmse_percent_of_range'][name]:.3f} %  "
               f"max {outcome['holdout_max_percent_of_range'][name]:.3f} % of range  target <= 1 %")
+    lazy_rows(arguments.repeats, arguments.calls)
     if arguments.against != "none":
         against(arguments.against, arguments.repeats, arguments.calls)
