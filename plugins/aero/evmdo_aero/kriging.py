@@ -25,7 +25,7 @@ PREDICTION_BLOCK_ROWS = 256
 AXIS_FACTOR_GRIDS = 8  # tensor grids whose axis factors a predictor keeps
 
 
-def correlation_factor(difference: np.ndarray, theta: float, corr: str) -> np.ndarray:
+def correlation_factor(difference: np.ndarray, theta: float | np.ndarray, corr: str) -> np.ndarray:
     """smt's one-input factor of the product kernel at normalised ``difference``."""
     if corr == "squar_exp":
         return np.exp(-theta * difference**2)
@@ -161,10 +161,14 @@ class KrigingPredictor:
 
     def fixed_weight(self, fixed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The normalised ``fixed`` first inputs and gamma times their correlation factors (one weight per training point)."""
-        fixed_normalised = (np.asarray(fixed, float) - self.x_offset[:len(fixed)]) / self.x_scale[:len(fixed)]
+        count = len(fixed)
+        fixed_normalised = (np.asarray(fixed, float) - self.x_offset[:count]) / self.x_scale[:count]
+        # every fixed input's factors in one array pass (elementwise the same numbers), multiplied in input order
+        factors = correlation_factor(fixed_normalised[:, None] - self.x_train_normalised[:, :count].T,
+                                     self.theta[:count, None], self.corr)
         weight = self.gamma.copy()
-        for k, value in enumerate(fixed_normalised):
-            weight *= correlation_factor(value - self.x_train_normalised[:, k], self.theta[k], self.corr)
+        for factor in factors:
+            weight *= factor
         return fixed_normalised, weight
 
     def predict_grid(self, fixed: np.ndarray, axes: list[np.ndarray]) -> np.ndarray:

@@ -132,7 +132,7 @@ def _table(aero_map, speed_mps, front, rear, map_lift, map_drag, front_share, ad
 
 def _on_nodes(aero_map: AeroMap, speed_mps, q, rate_front, rate_rear, added_front, added_lift):
     """The compiled fixed point on a lazy map: the kernel stops for the cell corners it lacks, the map computes them."""
-    from .kernel_aero import aero_table_on_nodes
+    from .kernel_aero import PREFETCH_FRACTIONS, aero_table_on_nodes
 
     shape = aero_map.grid_shape
     axes = np.concatenate([aero_map.speed_mps, aero_map.ride_height_front_mm, aero_map.ride_height_rear_mm])
@@ -144,7 +144,7 @@ def _on_nodes(aero_map: AeroMap, speed_mps, q, rate_front, rate_rear, added_fron
     target_front, target_rear = np.full(count, np.nan), np.full(count, np.nan)
     constants = np.array([aero_map.static_ride_height_front_mm, aero_map.static_ride_height_rear_mm, rate_front, rate_rear,
                           added_front, added_lift, FIXED_POINT_TOLERANCE_MM], dtype=float)
-    progress, missing = np.zeros(2, dtype=np.int64), np.empty(8 * (1 + 4) * count, dtype=np.int64)
+    progress, missing = np.zeros(2, dtype=np.int64), np.empty(8 * (1 + len(PREFETCH_FRACTIONS)) * count, dtype=np.int64)  # corners per speed
     lift, drag, share = np.empty(count), np.empty(count), np.empty(count)
     flat_values = values.reshape(-1)
     while needed := aero_table_on_nodes(axes, shape, flat_values, known, speed_mps, q, constants, iterations, front, rear,
