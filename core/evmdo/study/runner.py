@@ -24,6 +24,7 @@ from ..runs.capture import Session, collect
 from ..runs.layout import remove_run
 from .config import StudyConfig
 from .fingerprint import plugin_versions, study_fingerprint
+from .inline import InlineExecutor
 from .journal import RunJournal, failed_evaluation
 from .objectives import check_outputs
 from .outcome import StudyOutcome, coupling_start, evaluate_baseline, final_best, vehicle_summary
@@ -83,9 +84,10 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
                resume: bool = False, force: bool = False, workers: int | None = None, scheduler: str | None = None,
                progress: bool = True, fixed: dict[str, dict] | None = None, source: str | None = None,
                overwrite: bool = False, overrides: dict | None = None,
-               scored_baseline: tuple[dict, CompetitionResult] | None = None) -> StudyOutcome:
+               scored_baseline: tuple[dict, CompetitionResult] | None = None, in_process: bool = False) -> StudyOutcome:
     """Run one study (no sweep) into ``run_dir``; ``overrides`` (the command line's) go into its provenance;
-    ``scored_baseline`` is :func:`evaluate_baseline`'s summary and result when the caller has them (a sweep's members)."""
+    ``scored_baseline`` is :func:`evaluate_baseline`'s summary and result when the caller has them (a sweep's members);
+    ``in_process`` evaluates in this process (:mod:`evmdo.study.inline`: a sweep's member, isolated as a whole)."""
     session = Session.start(overrides)
     run_dir = Path(run_dir)
     simulator = manager.simulator(config.simulator)
@@ -103,8 +105,11 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
     if config.objectives is not None:  # an objective no plugin or simulator provides stops here
         check_outputs(config.objectives, {link.role: [o.name for o in link.subsystem.spec.outputs] for link in coordinator.links},
                       list(simulation_outputs(baseline_result)), source)
-    executor = make_executor(coordinator.evaluate, _workers(workers, config), scheduler,
-                             timeout_s=config.evaluation_timeout_s, scheduler_timeout_s=config.scheduler_timeout_s)
+    if in_process and not scheduler:
+        executor = InlineExecutor(coordinator.evaluate, timeout_s=config.evaluation_timeout_s)
+    else:
+        executor = make_executor(coordinator.evaluate, _workers(workers, config), scheduler,
+                                 timeout_s=config.evaluation_timeout_s, scheduler_timeout_s=config.scheduler_timeout_s)
     recorder = None
     try:
         x0 = coordinator.encode(start_point(config))

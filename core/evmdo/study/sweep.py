@@ -1,8 +1,9 @@
 """A sweep: one member study per fixed design of a role (the thesis's relaxed accumulator study).
 
-Members run in isolated worker processes, each recording into its own run directory; a
-member that fails (bad input for its design, a crash) is reported by label and reason while
-the others finish. ``sweep.json`` lists the members for ``evmdo report``.
+Members run in isolated worker processes, each recording into its own run directory and
+evaluating in its own process (:mod:`evmdo.study.inline`); a member that fails (bad input for
+its design, a crash, an evaluation stuck past its timeout) is reported by label and reason
+while the others finish. ``sweep.json`` lists the members for ``evmdo report``.
 """
 
 from __future__ import annotations
@@ -26,13 +27,14 @@ from .runner import StudyOutcome, run_single
 
 SWEEP_FILE = "sweep.json"
 MEMBER_STOP_GRACE_S = 10.0  # an interrupted member gets this long to record that it stopped
+MEMBERS_EVALUATE_IN_PROCESS = True  # False: each member evaluates in a forked worker of its own (the tests compare both)
 
 
 def _member(manager: EvmdoPluginManager, args) -> StudyOutcome:
-    config, baseline_path, run_dir, resume, force, fixed, source, overwrite, overrides, baseline = args
+    config, baseline_path, run_dir, resume, force, fixed, source, overwrite, overrides, baseline, in_process = args
     return run_single(config, baseline_path, manager, run_dir, resume=resume, force=force, workers=1, progress=False,
                       fixed=fixed, source=source, overwrite=overwrite, overrides=overrides,
-                      scored_baseline=baseline)
+                      scored_baseline=baseline, in_process=in_process)
 
 
 def run_sweep(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager, run_dir: Path, *,
@@ -59,8 +61,12 @@ def run_sweep(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMana
     # The baseline is every member's (it depends on no swept design): scored once, here, before the
     # members fork, so they also inherit the simulator's loaded kernel and the plugins' data.
     baseline = evaluate_baseline(member_config, baseline_path, manager, with_result=True)
+    # A member in the local pool is an isolated process of its own: it evaluates in that process
+    # (evmdo.study.inline), a third faster than through one more forked worker. On a Dask cluster
+    # a member shares its Dask worker's process, so its evaluations keep their forked worker.
+    in_process = scheduler is None and MEMBERS_EVALUATE_IN_PROCESS
     jobs = [(member_config.model_copy(update={"name": f"{config.name}-{label}"}), baseline_path, run_dir / label,
-             resume, force, {sweep.role: design}, source, overwrite, overrides, baseline)
+             resume, force, {sweep.role: design}, source, overwrite, overrides, baseline, in_process)
             for label, design in zip(labels, sweep.designs)]
     plugin_versions(member_config, manager)  # its scan of the installed distributions, once for every forked member
     executor = make_executor(functools.partial(_member, manager), workers, scheduler, timeout_s=None,
