@@ -68,3 +68,22 @@ def test_a_named_reference_is_compared_in_the_report(manager, tmp_path):
 def test_a_missing_reference_is_an_input_error_at_load(override, key):
     with pytest.raises(InputError, match=key):
         load_study(STUDY, [override, "reference.study=other_study"])
+
+
+def test_a_sweeps_member_reports_written_on_every_core_are_those_written_one_by_one(manager, tmp_path, monkeypatch):
+    from evmdo.study import report_sweep
+    from evmdo.study.report_run import write_run_report
+
+    config, baseline = load_study(STUDY, ["budget=15"])
+    labels = ["r14", "r119", "r12"]
+    config = config.model_validate({**config.model_dump(), "sweep": {
+        "role": "gear", "designs": [{"ratio": 14.0}, {"ratio": 11.9}, {"ratio": 12.0}], "labels": labels}})
+    run_study(config, baseline, manager, tmp_path / "sweep", progress=False, workers=2)
+    monkeypatch.setattr(report_sweep.os, "cpu_count", lambda: 2)
+    write_report(tmp_path / "sweep", manager, tmp_path / "parallel")
+    for label in labels:
+        one_by_one = write_run_report(tmp_path / "sweep" / label, manager, tmp_path / "serial" / label)
+        parallel = tmp_path / "parallel" / label
+        assert (parallel / "report.md").read_text() == one_by_one.read_text()
+        assert (parallel / "report.html").read_bytes() == one_by_one.with_suffix(".html").read_bytes()
+        assert sorted(p.name for p in parallel.rglob("*.png")) == sorted(p.name for p in one_by_one.parent.rglob("*.png"))

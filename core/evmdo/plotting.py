@@ -16,6 +16,9 @@ from .errors import InputError
 FIGURE_FORMATS = ("png", "svg", "pdf")
 DEFAULT_FORMATS: tuple[str, ...] = ("png",)
 RASTER_DPI = 160  # PNG resolution: a 7 in wide figure is 1120 px, sharp on a projector
+# zlib level of PNG files (lossless at any level): 3 instead of Pillow's 6 saves about a third of a
+# figure's save time (25 of 88 ms for a 1280 x 800 figure) for files about a fifth larger
+PNG_COMPRESS_LEVEL = 3
 
 # Colours with a meaning, shared by every figure so a reviewer reads them once.
 BASELINE_COLOUR = "#7f7f7f"
@@ -68,7 +71,8 @@ def save_figure(figure, directory: Path, stem: str, formats: Sequence[str] = DEF
     written = []
     for file_format in formats or DEFAULT_FORMATS:
         path = directory / f"{stem}.{file_format}"
-        figure.savefig(path, dpi=RASTER_DPI, format=file_format, metadata=_metadata(file_format))
+        options = {"pil_kwargs": {"compress_level": PNG_COMPRESS_LEVEL}} if file_format == "png" else {}
+        figure.savefig(path, dpi=RASTER_DPI, format=file_format, metadata=_metadata(file_format), **options)
         written.append(path)
     pyplot().close(figure)
     return written

@@ -178,10 +178,17 @@ class IsolatedPool:
         queue = deque(range(len(items)))
         busy: list[_Worker] = []
 
+        arrived: list[int] = []  # finished since the last dispatch: their on_done runs once the idle workers have work
+
         def finish(index: int, result) -> None:
             results[index] = result
-            if on_done is not None:
-                on_done(index, result)
+            arrived.append(index)
+
+        def report() -> None:
+            while arrived:
+                index = arrived.pop(0)
+                if on_done is not None:
+                    on_done(index, results[index])
 
         def lose(worker: _Worker, reason: str) -> None:
             """The worker's running item failed; the items it had not started go back to the queue."""
@@ -196,6 +203,9 @@ class IsolatedPool:
             if queue and idle:
                 for worker, chunk in zip(idle, self._chunks(queue, len(idle))):
                     busy.append(self._dispatch(worker, chunk, items))
+            report()  # (recording a result takes about half a millisecond: an idle worker must not wait for it)
+            if not busy:
+                break
             soonest = min(w.deadline for w in busy)
             timeout = None if soonest == float("inf") else max(0.0, soonest - time.monotonic())
             ready = wait([w.connection for w in busy], timeout=timeout)
@@ -218,6 +228,7 @@ class IsolatedPool:
                         busy.remove(worker)
                 elif time.monotonic() >= worker.deadline:
                     lose(worker, f"timed out after {self.timeout_s:g} s (evaluation process stopped)")
+        report()
         return results
 
     def close(self) -> None:

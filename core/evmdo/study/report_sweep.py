@@ -1,17 +1,19 @@
-"""Report of a sweep: one study per fixed design, ranked, with each member's own report."""
+"""Report of a sweep: one study per fixed design, ranked, with each member's own report (written on every core)."""
 
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Sequence
 from pathlib import Path
 
 from ..contracts import EVENTS
 from ..errors import RunError, shorten
 from ..io import read_text
-from ..plotting import DEFAULT_FORMATS
+from ..plotting import DEFAULT_FORMATS, pyplot
 from ..plugins import EvmdoPluginManager
 from .markdown import fmt as _fmt, table as _table
+from .parallel import Failure, IsolatedPool
 from .recorder import Recorder
 from .report_html import write_html
 from .report_run import write_run_report
@@ -32,6 +34,31 @@ def read_sweep(run_dir: Path) -> list[str]:
     return labels
 
 
+def _member_reports(jobs: list[tuple[Path, Path | None]], manager: EvmdoPluginManager, formats: Sequence[str]) -> None:
+    """Each member's report (run directory, output), on every core: one forked process per core, each writing
+    member reports one after the other (it pays matplotlib's imports and the simulator's trace kernel once).
+
+    A member whose report fails in its process is written again here, so its error surfaces as it would
+    without the processes."""
+    processes = min(len(jobs), os.cpu_count() or 1)
+    if processes < 2:
+        for member_dir, member_out in jobs:
+            write_run_report(member_dir, manager, member_out, formats)
+        return
+    pyplot()  # imported once, before the fork
+
+    def report(job: tuple[Path, Path | None]) -> Path:
+        return write_run_report(job[0], manager, job[1], formats)
+    pool = IsolatedPool(report, processes, max_chunk=1)
+    try:
+        written = pool.map(jobs)
+    finally:
+        pool.close()
+    for job, result in zip(jobs, written):
+        if isinstance(result, Failure):
+            report(job)
+
+
 def write_sweep_report(run_dir: Path, manager: EvmdoPluginManager, output: Path | None = None, top: int = 10,
                        formats: Sequence[str] = DEFAULT_FORMATS) -> Path:
     """Write the sweep's ``report.md`` and ``report.html`` (and every member's) into ``output`` (default:
@@ -48,7 +75,7 @@ def write_sweep_report(run_dir: Path, manager: EvmdoPluginManager, output: Path 
         recorder.close()
         if best is not None:
             members.append((label, member_dir, best, fixed))
-            write_run_report(member_dir, manager, out / label if output is not None else None, formats)
+    _member_reports([(d, out / label if output is not None else None) for label, d, _, _ in members], manager, formats)
     members.sort(key=lambda m: -m[2]["total_score"])
     events = [e for e in EVENTS if members and e in members[0][2]["events"]]
     score_rows = [[label] + [best["events"][e]["score"] for e in events] + [best["total_score"]]
