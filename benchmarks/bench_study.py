@@ -2,6 +2,7 @@
 
     python benchmarks/bench_study.py [STUDY.yaml] [--points N]
     python benchmarks/bench_study.py [STUDY.yaml] --machinery [--cost-ms 3] [--budget 1500] [--against TREE]
+    python benchmarks/bench_study.py [SWEEP.yaml] --member [--budget 400]
 
 Evaluates the same N random points of the study's vehicle problem in process, then in the
 studies' isolated pool with one forked worker (the isolation's cost) and with two, and prints
@@ -14,6 +15,10 @@ and returns the start point's real evaluation with an analytic objective: whole 
 runs on 1 and 2 workers, alternating, in fresh processes, and the 2-worker speed-up. With
 ``--against TREE`` the same runs use ``TREE/core``'s evmdo (e.g. a worktree of main) in the same
 invocation, for before/after ratios.
+
+``--member`` runs one member study of a sweep (the relaxed sweep's first design) as the sweep runs
+it, evaluating in its own process and, alternating, through one forked worker (as before), and
+prints wall time, the CPU time of all its processes, and each way's best score (the same).
 """
 
 from __future__ import annotations
@@ -100,6 +105,51 @@ print(json.dumps({"wall_s": time.perf_counter() - started, "main_cpu_s": time.pr
 """
 
 
+MEMBER_PROBE = """
+import os; os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+import json, resource, sys, time
+from evmdo.plugins import get_plugin_manager
+from evmdo.study import runner
+from evmdo.study.config import load_study
+from evmdo.study.outcome import evaluate_baseline
+study, budget, in_process, run_dir = sys.argv[1], int(sys.argv[2]), sys.argv[3] == "1", sys.argv[4]
+config, baseline_path = load_study(study, [f"budget={budget}"])
+member = config.model_copy(update={"sweep": None, "workers": 1})
+manager = get_plugin_manager()
+scored = evaluate_baseline(member, baseline_path, manager, with_result=True)  # as the sweep does, before its members
+started, cpu = time.perf_counter(), time.process_time()
+options = {"in_process": True} if in_process else {}  # a tree without the option runs its forked worker
+outcome = runner.run_single(member, baseline_path, manager, run_dir, workers=1, progress=False, scored_baseline=scored,
+                            fixed={config.sweep.role: config.sweep.designs[0]}, **options)
+children = resource.getrusage(resource.RUSAGE_CHILDREN)
+print(json.dumps({"wall_s": time.perf_counter() - started, "main_cpu_s": time.process_time() - cpu,
+                  "children_cpu_s": children.ru_utime + children.ru_stime, "evaluations": outcome.evaluations,
+                  "best": outcome.best["objective_score"] if outcome.best else None}))
+"""
+
+
+def member(study: str, budget: int, repeats: int) -> None:
+    """One member study of a sweep (its first design), as the sweep runs it: evaluating in its own process
+    against evaluating through one forked worker, alternating in fresh processes."""
+    runs: dict[bool, list[dict]] = {False: [], True: []}
+    for _ in range(repeats):
+        for in_process in (False, True):
+            with tempfile.TemporaryDirectory() as run_dir:
+                done = subprocess.run([sys.executable, "-c", MEMBER_PROBE, study, str(budget), str(int(in_process)),
+                                       str(Path(run_dir) / "run")], capture_output=True, text=True)
+            if done.returncode:
+                raise SystemExit(f"member probe failed:\n{done.stderr[-2000:]}")
+            runs[in_process].append(json.loads(done.stdout.strip().splitlines()[-1]))
+    print(f"sweep member, {Path(study).stem} (first design): budget {budget}, medians of {repeats}; "
+          f"load at end {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    print("| member evaluates | wall | CPU, all processes | ms per evaluation | best |\n|---|---|---|---|---|")
+    for in_process, label in ((False, "in a forked worker"), (True, "in its own process")):
+        wall = statistics.median(r["wall_s"] for r in runs[in_process])
+        cpu = statistics.median(r["main_cpu_s"] + r["children_cpu_s"] for r in runs[in_process])
+        bests = sorted({r["best"] for r in runs[in_process]})
+        print(f"| {label} | {wall:.2f} s | {cpu:.2f} s | {1e3 * wall / runs[in_process][0]['evaluations']:.2f} | {bests} |")
+
+
 def machinery(study: str, budget: int, cost_ms: float, repeats: int, against: str | None) -> None:
     trees = {"this tree": None, **({f"against {against}": str(Path(against) / "core")} if against else {})}
     runs: dict[tuple[str, int], list[dict]] = {(tree, w): [] for tree in trees for w in (1, 2)}
@@ -137,7 +187,14 @@ def main() -> None:
     parser.add_argument("--cost-ms", type=float, default=3.0, help="CPU per synthetic evaluation (--machinery)")
     parser.add_argument("--budget", type=int, default=1500, help="evaluations per run (--machinery)")
     parser.add_argument("--against", help="another checkout whose core/ to measure in the same invocation (--machinery)")
+    parser.add_argument("--member", action="store_true",
+                        help="one member study of a sweep (default all_events_relaxed.yaml, --budget 400): in its own "
+                             "process against through a forked worker")
     args = parser.parse_args()
+    if args.member:
+        study = args.study if args.study != parser.get_default("study") else str(ROOT / "examples/studies/all_events_relaxed.yaml")
+        member(study, args.budget if args.budget != parser.get_default("budget") else 400, args.repeats)
+        return
     if args.machinery:
         machinery(args.study, args.budget, args.cost_ms, args.repeats, args.against)
         return

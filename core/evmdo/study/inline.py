@@ -64,8 +64,14 @@ class InlineExecutor:
             return self.function(item)
         finally:
             self._running = False
-            if self._soft:
-                signal.setitimer(signal.ITIMER_REAL, 0)
+            self._disarm()
+
+    def _disarm(self) -> None:
+        """Stop both clocks (again, when the one alarm interrupted the first time: it cannot fire twice)."""
+        self._running = False
+        if self._soft:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+        if self.timeout_s is not None:
             faulthandler.cancel_dump_traceback_later()
 
     def map(self, items: Sequence, on_done: OnDone | None = None) -> list:
@@ -74,8 +80,10 @@ class InlineExecutor:
             try:
                 result = self._call(item)
             except _TimedOut:
+                self._disarm()
                 result = Failure(f"timed out after {self.timeout_s:g} s (evaluation stopped)")
             except KeyboardInterrupt:  # SIGTERM or Ctrl-C: the run stops and records so
+                self._disarm()
                 raise
             except BaseException as error:  # anything else a model raises is that item's failure, as in a worker
                 result = Failure(describe_exception(error))
@@ -85,8 +93,8 @@ class InlineExecutor:
         return results
 
     def close(self) -> None:
+        self._disarm()
         if self._soft:
-            signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, self._previous_handler)
             self._soft = False
         if self._devnull is not None:
