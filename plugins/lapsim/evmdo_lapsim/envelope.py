@@ -21,21 +21,31 @@ from .vehicle import VehicleModel
 
 @dataclass(frozen=True)
 class AccelerationTable:
-    """Acceleration on a regular (speed, lateral acceleration) grid [speed, lateral]."""
+    """Acceleration on a regular (speed, lateral acceleration) grid [speed, lateral].
+
+    A lazy table (``lazy``: vehicle, speed grid, lateral grid, power limit, braking) starts as NaN
+    and the compiled kernel tabulates a node when a run first reads it (a run reads about half
+    of them); :meth:`grid`, :attr:`values` and :meth:`lookup` tabulate the rest first.
+    """
 
     speed_step_mps: float
     lateral_step_mps2: float
     speed_count: int
     lateral_count: int
     table: np.ndarray
+    lazy: tuple | None = None
 
     @classmethod
-    def tabulate(cls, speed_grid: np.ndarray, lateral_grid: np.ndarray, grid: np.ndarray) -> AccelerationTable:
+    def tabulate(cls, speed_grid: np.ndarray, lateral_grid: np.ndarray, grid: np.ndarray, lazy: tuple | None = None) -> AccelerationTable:
         return cls(speed_step_mps=float(speed_grid[1] - speed_grid[0]), lateral_step_mps2=float(lateral_grid[1] - lateral_grid[0]),
                    speed_count=speed_grid.size, lateral_count=lateral_grid.size,
-                   table=np.ascontiguousarray(grid.reshape(speed_grid.size, lateral_grid.size), dtype=float))
+                   table=np.ascontiguousarray(grid.reshape(speed_grid.size, lateral_grid.size), dtype=float), lazy=lazy)
 
     def grid(self) -> np.ndarray:
+        """The whole table (a lazy one tabulated in full first)."""
+        if self.lazy is not None and not self.__dict__.get("_complete"):
+            kernel.complete_table(self)
+            object.__setattr__(self, "_complete", True)
         return self.table
 
     @property
@@ -43,13 +53,13 @@ class AccelerationTable:
         """The table flattened row-major as Python floats (the reference solver's loops index it)."""
         cached = self.__dict__.get("_values")
         if cached is None:
-            cached = self.table.ravel().tolist()
+            cached = self.grid().ravel().tolist()
             object.__setattr__(self, "_values", cached)
         return cached
 
     def lookup(self, speed_mps: np.ndarray, lateral_mps2: np.ndarray) -> np.ndarray:
         """Vectorised bilinear lookup (the solver inlines the same arithmetic on floats)."""
-        grid = self.table
+        grid = self.grid()
         x = np.clip(np.asarray(speed_mps) / self.speed_step_mps, 0, self.speed_count - 1 - 1e-9)
         y = np.clip(np.asarray(lateral_mps2) / self.lateral_step_mps2, 0, self.lateral_count - 1 - 1e-9)
         i, j = x.astype(int), y.astype(int)
@@ -150,15 +160,22 @@ def brake_table(vehicle: VehicleModel, speeds: np.ndarray, lateral: np.ndarray) 
 
 
 def performance(vehicle: VehicleModel, power_limit_W: float, speed_step_mps: float, lateral_step_mps2: float,
-                brake: AccelerationTable | None = None, compiled: bool = False) -> Performance:
+                brake: AccelerationTable | None = None, compiled: bool = False, lazy: bool = False) -> Performance:
     """Tabulate a vehicle at a power limit (the brake table does not depend on it and can be shared).
 
-    ``compiled`` builds the same tables with the compiled kernel (see ``kernel.py``).
+    ``compiled`` builds the same tables with the compiled kernel (see ``kernel.py``); ``lazy`` (with
+    ``compiled``) leaves each node to the kernel's first read of it (see :class:`AccelerationTable`).
     """
     power = min(power_limit_W, vehicle.battery.discharge_power_W)
     speeds = speed_grid(vehicle, speed_step_mps)
     steady = steady_state_limits(vehicle, speeds, power, compiled)
     lateral = lateral_grid(float(steady.lateral_capability_mps2.max()) * 1.02, lateral_step_mps2)
+    if compiled and lazy:
+        untabulated = np.full((speeds.size, lateral.size), np.nan)
+        if brake is None:
+            brake = AccelerationTable.tabulate(speeds, lateral, untabulated.copy(), (vehicle, speeds, lateral, 0.0, True))
+        return Performance(vehicle=vehicle, power_limit_W=power, brake=brake, steady=steady, compiled=True,
+                           drive=AccelerationTable.tabulate(speeds, lateral, untabulated, (vehicle, speeds, lateral, power, False)))
     if compiled:
         drive_grid, brake_grid = kernel.acceleration_grids(vehicle, speeds, lateral, power, with_brake=brake is None)
         if brake is None:
@@ -176,18 +193,25 @@ def performance(vehicle: VehicleModel, power_limit_W: float, speed_step_mps: flo
 
 
 def performance_pair(vehicle: VehicleModel, power_limit_W: float, other_power_limit_W: float, speed_step_mps: float,
-                     lateral_step_mps2: float) -> tuple[Performance, Performance]:
+                     lateral_step_mps2: float, lazy: bool = False) -> tuple[Performance, Performance]:
     """``performance`` at two power limits of one vehicle, compiled, the brake table shared, the grids in one kernel pass.
 
     The same tables as ``performance(vehicle, power_limit_W)`` and ``performance(vehicle,
     other_power_limit_W, brake=<the first's brake>)``: a lateral grid is ``k * step`` for k up to
     a count set by the steady capability, so both are tabulated on the longer grid and each
-    keeps its own columns (a node's value does not depend on the grid around it).
+    keeps its own columns (a node's value does not depend on the grid around it). ``lazy``: lazy
+    tables (see :class:`AccelerationTable`), each node tabulated when a run first reads it.
     """
     powers = [min(limit, vehicle.battery.discharge_power_W) for limit in (power_limit_W, other_power_limit_W)]
     speeds = speed_grid(vehicle, speed_step_mps)
     steadies = [steady_state_limits(vehicle, speeds, power, True) for power in powers]
     laterals = [lateral_grid(float(steady.lateral_capability_mps2.max()) * 1.02, lateral_step_mps2) for steady in steadies]
+    if lazy:
+        untabulated = lambda lateral: np.full((speeds.size, lateral.size), np.nan)  # noqa: E731
+        brake = AccelerationTable.tabulate(speeds, laterals[0], untabulated(laterals[0]), (vehicle, speeds, laterals[0], 0.0, True))
+        return tuple(Performance(vehicle=vehicle, power_limit_W=power, brake=brake, steady=steady, compiled=True,
+                                 drive=AccelerationTable.tabulate(speeds, lateral, untabulated(lateral), (vehicle, speeds, lateral, power, False)))
+                     for power, steady, lateral in zip(powers, steadies, laterals))  # type: ignore[return-value]
     widest = max(laterals, key=lambda grid: grid.size)
     drive, other_drive, brake_grid = kernel.acceleration_grids_pair(vehicle, speeds, widest, *powers)
     brake = AccelerationTable.tabulate(speeds, laterals[0], brake_grid[:, :laterals[0].size])

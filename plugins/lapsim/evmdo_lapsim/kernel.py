@@ -151,6 +151,28 @@ def power_limited_top_speed(vehicle: VehicleModel, low: float, high: float, powe
                                                        float(power_limit_W), bisections))
 
 
+#: What a sweep takes for a table tabulated in full (``kernel_runs.tabulate_cells``'s axes, unused).
+NO_AXES = (np.zeros(1), np.zeros(1), np.zeros(1), 0.0, False)
+
+
+def table_axes(table) -> tuple:
+    """``kernel_runs.tabulate_cells``'s axes of a lazy :class:`envelope.AccelerationTable` (else :data:`NO_AXES`)."""
+    lazy = table.lazy
+    if lazy is None:
+        return NO_AXES
+    vehicle, speeds, lateral, power_limit_W, braking = lazy
+    return (vehicle_parameters(vehicle), speeds, lateral, float(power_limit_W), bool(braking))
+
+
+def complete_table(table) -> None:
+    """Tabulate every cell of a lazy table still NaN (the values the whole grid gives)."""
+    vehicle, speeds, lateral, power_limit_W, braking = table.lazy
+    drive, brake = acceleration_grids(vehicle, speeds, lateral, 0.0 if braking else power_limit_W, with_brake=braking)
+    full = drive if brake is None else brake
+    missing = np.isnan(table.table)
+    table.table[missing] = full[missing]
+
+
 def _inverse_steps(table):
     return table.grid(), 1.0 / table.speed_step_mps, 1.0 / table.lateral_step_mps2
 
@@ -161,9 +183,10 @@ def braking_envelope(brake, lengths: np.ndarray, curvatures: np.ndarray, caps: n
         return caps.copy()
     grid, inv_dv, inv_da = _inverse_steps(brake)
     envelope = np.empty(caps.size)
-    kernel_runs.backward_sweep(grid, inv_dv, inv_da, lengths, curvatures, caps, caps[-1], envelope, False)
+    kernel_runs.backward_sweep(grid, inv_dv, inv_da, lengths, curvatures, caps, caps[-1], envelope, False, False, NO_AXES)
     if closed:
-        kernel_runs.backward_sweep(grid, inv_dv, inv_da, lengths, curvatures, caps, min(envelope[0], caps[-1]), envelope, True)
+        kernel_runs.backward_sweep(grid, inv_dv, inv_da, lengths, curvatures, caps, min(envelope[0], caps[-1]), envelope, True,
+                                   False, NO_AXES)
     return envelope
 
 
@@ -172,7 +195,7 @@ def forward_sweep(drive, lengths: np.ndarray, curvatures: np.ndarray, envelope: 
     """Full-throttle pass under ``envelope``, joining ``merge`` where it meets it."""
     grid, inv_dv, inv_da = _inverse_steps(drive)
     return kernel_runs.forward_sweep(grid, inv_dv, inv_da, lengths, curvatures, envelope, float(start_speed_mps),
-                                     envelope if merge is None else merge, merge is not None)
+                                     envelope if merge is None else merge, merge is not None, False, NO_AXES)
 
 
 def segment_energy(vehicle: VehicleModel, speeds_mps: np.ndarray, lengths_m: np.ndarray, curvature_1pm: np.ndarray,
@@ -216,7 +239,9 @@ def solve_run(performance, lengths: np.ndarray, curvature: np.ndarray, start_spe
                     vehicle.chassis.inverter_efficiency, 1.0 if vehicle.voltage_dependent else 0.0])
     merge_speed, merge_steady, merge_braking, merge_wheels, merge_segments = (
         _NO_MERGE if merge is None else (merge[0], merge[1], merge[2], merge[3], merge[4]))
-    return kernel_lap.solve(vehicle_parameters(vehicle), performance.drive.table, performance.brake.table, steps,
+    drive, brake = performance.drive, performance.brake
+    return kernel_lap.solve(vehicle_parameters(vehicle), drive.table, brake.table, steps,
                             lateral_steps, capability, inverse_square, float(performance.steady.top_speed_mps), lengths,
                             curvature, float(start_speed_mps), bool(closed), float(charge_power_W), merge_speed,
-                            merge_steady, merge_braking, merge_wheels, merge_segments, merge is not None, sag)
+                            merge_steady, merge_braking, merge_wheels, merge_segments, merge is not None, sag,
+                            drive.lazy is not None, table_axes(drive), brake.lazy is not None, table_axes(brake))

@@ -59,8 +59,8 @@ def steady_caps(capability, inverse_square, top_speed, curvature):
 
 
 @njit
-def braking_envelope(brake, inv_dv, inv_da, lengths, curvatures, caps, closed):
-    """``kernel.braking_envelope``: eq. 3.16, a closed lap's braking zone wrapped round its start."""
+def braking_envelope(brake, inv_dv, inv_da, lengths, curvatures, caps, closed, lazy, axes):
+    """``kernel.braking_envelope``: eq. 3.16, a closed lap's braking zone wrapped round its start (``lazy``: see ``solve``)."""
     rising = True
     for s in range(caps.size - 1):
         if not caps[s + 1] - caps[s] >= 0.0:  # as np.all(np.diff(caps) >= 0): a nan is no rise
@@ -69,27 +69,31 @@ def braking_envelope(brake, inv_dv, inv_da, lengths, curvatures, caps, closed):
     if rising and not closed:
         return caps.copy()
     envelope = np.empty(caps.size)
-    backward_sweep(brake, inv_dv, inv_da, lengths, curvatures, caps, caps[-1], envelope, False)
+    backward_sweep(brake, inv_dv, inv_da, lengths, curvatures, caps, caps[-1], envelope, False, lazy, axes)
     if closed:
-        backward_sweep(brake, inv_dv, inv_da, lengths, curvatures, caps, min(envelope[0], caps[-1]), envelope, True)
+        backward_sweep(brake, inv_dv, inv_da, lengths, curvatures, caps, min(envelope[0], caps[-1]), envelope, True, lazy, axes)
     return envelope
 
 
 @njit
 def solve(p, drive, brake, inv_dv, inv_da, capability, inverse_square, top_speed, lengths, curvature, start_speed,
-          closed, charge_power, merge_speed, merge_steady, merge_braking, merge_wheels, merge_segments, merged, sag):
+          closed, charge_power, merge_speed, merge_steady, merge_braking, merge_wheels, merge_segments, merged, sag,
+          drive_lazy, drive_axes, brake_lazy, brake_axes):
     """Speeds, caps, envelope [n+1], per-wheel [n, 3, 4] and per-segment [n, 10] arrays and totals of one run.
 
     ``inv_dv``, ``inv_da``: inverse grid steps of the (drive, brake) tables. ``merged``: a later
     run joining ``merge_*`` (the standing lap) where it meets it; its segments from there on are
     the earlier run's. ``sag``: (open-circuit V, resistance ohm,
     auxiliary W, inverter efficiency, on) of the pack (off: no pack losses, the thesis's reading).
+    ``drive_lazy``/``brake_lazy``: that table's untabulated (NaN) cells are tabulated on first use
+    from its ``*_axes`` (``kernel_runs.tabulate_cells``), so a run tabulates only the nodes it reads.
     """
     count = lengths.size
     magnitude = np.abs(curvature)
     if merged:
         steady, envelope = merge_steady, merge_braking
-        speeds = forward_sweep(drive, inv_dv[0], inv_da[0], lengths, magnitude, envelope, start_speed, merge_speed, True)
+        speeds = forward_sweep(drive, inv_dv[0], inv_da[0], lengths, magnitude, envelope, start_speed, merge_speed, True,
+                               drive_lazy, drive_axes)
         joined_at = 0
         for s in range(count, -1, -1):
             if speeds[s] != merge_speed[s]:
@@ -97,8 +101,9 @@ def solve(p, drive, brake, inv_dv, inv_da, capability, inverse_square, top_speed
                 break
     else:
         steady = steady_caps(capability, inverse_square, top_speed, curvature)
-        envelope = braking_envelope(brake, inv_dv[1], inv_da[1], lengths, magnitude, steady, closed)
-        speeds = forward_sweep(drive, inv_dv[0], inv_da[0], lengths, magnitude, envelope, start_speed, envelope, False)
+        envelope = braking_envelope(brake, inv_dv[1], inv_da[1], lengths, magnitude, steady, closed, brake_lazy, brake_axes)
+        speeds = forward_sweep(drive, inv_dv[0], inv_da[0], lengths, magnitude, envelope, start_speed, envelope, False,
+                               drive_lazy, drive_axes)
         joined_at = count
     wheels, segments = np.empty((count, 3, 4)), np.zeros((count, SEGMENT_ROWS))
     segment_energy(p, speeds, lengths, curvature, charge_power, wheels, segments, joined_at)

@@ -13,6 +13,7 @@ import numpy as np
 
 from .jit import njit
 from .kernel_physics import MASS, electrical_power, lateral_utilisation, longitudinal_capacity, speed_state, torque_per_force, wheel_loads
+from .kernel_tables import brake_deceleration, drive_acceleration
 
 CHARGE_ITERATIONS = 6
 
@@ -33,9 +34,48 @@ def _lookup(table, inv_dv, inv_da, v, curvature):
     return t00 + fx * (t10 - t00) + fy * (t01 - t00 + fx * (table[i + 1, j + 1] - t10 - t01 + t00))
 
 
+@njit(inline=True)
+def _untabulated(table, inv_dv, inv_da, v, curvature):
+    """Whether a cell ``_lookup`` reads at (v, v^2 |kappa|) is still NaN (a lazy table's untabulated node)."""
+    imax, jmax = table.shape[0] - 2, table.shape[1] - 2
+    i = min(int(v * inv_dv), imax)
+    if curvature == 0.0:
+        return not (table[i, 0] == table[i, 0] and table[i + 1, 0] == table[i + 1, 0])
+    j = min(int(v * v * curvature * inv_da), jmax)
+    return not (table[i, j] == table[i, j] and table[i, j + 1] == table[i, j + 1]
+                and table[i + 1, j] == table[i + 1, j] and table[i + 1, j + 1] == table[i + 1, j + 1])
+
+
 @njit
-def backward_sweep(table, inv_dv, inv_da, lengths, curvatures, caps, end_speed, out, wrap):
-    """Braking pass into ``out`` (eq. 3.16); with ``wrap`` it lowers an existing envelope and stops where it no longer does."""
+def tabulate_cells(table, axes, inv_dv, inv_da, v, curvature):
+    """Fill the NaN cells ``_lookup`` reads at (v, v^2 |kappa|) as ``kernel_tables.acceleration_grids`` would.
+
+    ``axes`` (p, speeds, lateral, power limit, braking) says what the table holds: the braking
+    deceleration, or the driving acceleration at the power limit; a cell's value is the same
+    function of its node whether it is computed here, on first use, or with the whole grid.
+    """
+    p, speeds, lateral, power_limit, braking = axes
+    imax, jmax = table.shape[0] - 2, table.shape[1] - 2
+    i = min(int(v * inv_dv), imax)
+    j = 0 if curvature == 0.0 else min(int(v * v * curvature * inv_da), jmax)
+    last = j if curvature == 0.0 else j + 1
+    for row in range(i, i + 2):
+        for column in range(j, last + 1):
+            if table[row, column] == table[row, column]:
+                continue
+            state = speed_state(p, speeds[row])
+            if braking:
+                table[row, column] = brake_deceleration(p, state, lateral[column])
+            else:
+                table[row, column] = drive_acceleration(p, state, speeds[row], lateral[column], power_limit)
+
+
+@njit
+def backward_sweep(table, inv_dv, inv_da, lengths, curvatures, caps, end_speed, out, wrap, lazy, axes):
+    """Braking pass into ``out`` (eq. 3.16); with ``wrap`` it lowers an existing envelope and stops where it no longer does.
+
+    ``lazy``: the table's untabulated (NaN) cells are tabulated on first use (``tabulate_cells`` with ``axes``).
+    """
     count = lengths.size
     v = min(end_speed, caps[count])
     out[count] = v
@@ -44,6 +84,8 @@ def backward_sweep(table, inv_dv, inv_da, lengths, curvatures, caps, end_speed, 
         if cap <= v:
             v = cap
         else:
+            if lazy and _untabulated(table, inv_dv, inv_da, v, curvatures[s]):
+                tabulate_cells(table, axes, inv_dv, inv_da, v, curvatures[s])
             b = _lookup(table, inv_dv, inv_da, v, curvatures[s])
             v = min(math.sqrt(v * v + 2.0 * b * lengths[s]), cap)
         if wrap and v >= out[s]:
@@ -52,8 +94,8 @@ def backward_sweep(table, inv_dv, inv_da, lengths, curvatures, caps, end_speed, 
 
 
 @njit
-def forward_sweep(table, inv_dv, inv_da, lengths, curvatures, envelope, start_speed, merge, use_merge):
-    """Full-throttle pass under the braking envelope (eq. 3.14); joins ``merge`` where it meets it."""
+def forward_sweep(table, inv_dv, inv_da, lengths, curvatures, envelope, start_speed, merge, use_merge, lazy, axes):
+    """Full-throttle pass under the braking envelope (eq. 3.14); joins ``merge`` where it meets it (``lazy``: as ``backward_sweep``)."""
     count = lengths.size
     out = np.empty(count + 1)
     v = min(start_speed, envelope[0])
@@ -63,6 +105,8 @@ def forward_sweep(table, inv_dv, inv_da, lengths, curvatures, envelope, start_sp
         if cap <= v:
             v = cap
         else:
+            if lazy and _untabulated(table, inv_dv, inv_da, v, curvatures[s]):
+                tabulate_cells(table, axes, inv_dv, inv_da, v, curvatures[s])
             a = _lookup(table, inv_dv, inv_da, v, curvatures[s])
             v2 = v * v + 2.0 * a * lengths[s]
             v = min(math.sqrt(v2) if v2 > 0.0 else 0.0, cap)

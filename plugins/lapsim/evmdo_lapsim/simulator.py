@@ -54,9 +54,12 @@ class Prepared:
     events: Performance
     endurance: Performance
 
-    def __init__(self, assembly: VehicleAssembly, settings: ev.EventSettings, compiled: bool = True, shared: bool = True):
+    def __init__(self, assembly: VehicleAssembly, settings: ev.EventSettings, compiled: bool = True, shared: bool = True,
+                 lazy: bool = False):
         """``shared``: where both power limits drive one vehicle (the fixed-600 V motor), tabulate them in one
-        kernel pass (``envelope.performance_pair``: the same tables); False tabulates each on its own."""
+        kernel pass (``envelope.performance_pair``: the same tables); False tabulates each on its own.
+        ``lazy`` (compiled, one vehicle): lazy tables, each node tabulated when a run first reads it
+        (``envelope.AccelerationTable``; what :meth:`LapSim.simulate` uses: its runs read about half)."""
         built = build_vehicle(assembly, settings.aero_speed_step_mps, compiled)
         steps = (settings.speed_step_mps, settings.lateral_step_mps2)
         auxiliary = built.auxiliary_power_W
@@ -64,11 +67,12 @@ class Prepared:
         power_limit, endurance_limit = assembly.powertrain.power_limit_W, assembly.powertrain.endurance_power_limit_W
         self.vehicle = at_power_limit(built, traction(power_limit), compiled)
         if endurance_limit == power_limit:
-            self.events = self.endurance = performance(self.vehicle, power_limit - auxiliary, *steps, compiled=compiled)
+            self.events = self.endurance = performance(self.vehicle, power_limit - auxiliary, *steps, compiled=compiled, lazy=lazy)
             return
         endurance_vehicle = at_power_limit(built, traction(endurance_limit), compiled)
         if compiled and shared and endurance_vehicle is self.vehicle:
-            self.events, self.endurance = performance_pair(self.vehicle, power_limit - auxiliary, endurance_limit - auxiliary, *steps)
+            self.events, self.endurance = performance_pair(self.vehicle, power_limit - auxiliary, endurance_limit - auxiliary, *steps,
+                                                           lazy=lazy)
             return
         self.events = performance(self.vehicle, power_limit - auxiliary, *steps, compiled=compiled)
         self.endurance = performance(endurance_vehicle, endurance_limit - auxiliary, *steps, brake=self.events.brake, compiled=compiled)
@@ -134,7 +138,7 @@ class LapSim(LapSimulator):
         chosen = self._selected(events)
         self.warn_ignored(assembly)
         competition, refs = assembly.competition, assembly.competition.scoring
-        prepared = Prepared(assembly, self.settings, self.compiled)
+        prepared = Prepared(assembly, self.settings, self.compiled, lazy=True)
         results: dict[str, Any] = {}
         trace_map, lap_energy, loads = {}, None, {}
         if "acceleration" in chosen:

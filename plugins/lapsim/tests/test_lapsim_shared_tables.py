@@ -1,7 +1,8 @@
 """Per-evaluation savings of the lap simulator hold the model: the same numbers, bit for bit.
 
 Two power limits on one vehicle (the fixed-600 V motor) are tabulated in one kernel pass
-(``envelope.performance_pair``); the kernel's parameter vector takes the motor's tables
+(``envelope.performance_pair``), or lazily, each node when a run first reads it (what
+``LapSim.simulate`` does); the kernel's parameter vector takes the motor's tables
 ready-made; chassis parameters are parsed once per process. Each is held here to the code it
 replaced, exactly, on the baseline and on 20 random designs.
 """
@@ -16,7 +17,7 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
-from evmdo_lapsim import kernel, kernel_physics as kp
+from evmdo_lapsim import events as ev, kernel, kernel_physics as kp
 from evmdo_lapsim.baseline import baseline_assembly
 from evmdo_lapsim.motor import MINIMUM_EFFICIENCY, RPM_PER_RADPS
 from evmdo_lapsim.parameters import chassis_parameters
@@ -73,9 +74,37 @@ def test_simulation_is_unchanged_bit_for_bit(simulator, seed, voltage_model, mon
     assembly = _assembly(seed, voltage_model)
     ours = simulator.simulate(assembly)
     original = Prepared.__init__
-    monkeypatch.setattr(Prepared, "__init__", lambda self, *args, **kwargs: original(self, *args, **kwargs, shared=False))
+    monkeypatch.setattr(Prepared, "__init__", lambda self, *args, **kwargs: original(self, *args, **{**kwargs, "shared": False,
+                                                                                                     "lazy": False}))
     theirs = simulator.simulate(assembly)
     assert ours.model_dump() == theirs.model_dump()
+
+
+@pytest.mark.parametrize("seed", [None, *range(0, DESIGNS, 2)])
+def test_lazy_tables_hold_the_full_tables_values(simulator, seed):
+    assembly = _assembly(seed, "fixed_600V")
+    lazy, full = Prepared(assembly, simulator.settings, True, lazy=True), Prepared(assembly, simulator.settings, True, lazy=False)
+    tables = {id(t): t for p in (lazy.events, lazy.endurance) for t in (p.drive, p.brake)}
+    assert all(np.isnan(table.table).all() for table in tables.values())  # nothing tabulated before a run reads it
+    simulator.simulate(assembly)  # warm
+    for name, performance in (("acceleration", lazy.events), ("autocross", lazy.events), ("endurance", lazy.endurance)):
+        ev.solve_run(performance, simulator.track(name, assembly.competition), 0.0, name == "endurance")
+    read = [np.isfinite(table.table).mean() for table in tables.values()]
+    assert all(0.0 < share < 1.0 for share in read), read  # the runs read some nodes, not all
+    for mine, reference in ((lazy.events, full.events), (lazy.endurance, full.endurance)):
+        tabulated = np.isfinite(mine.drive.table)
+        np.testing.assert_array_equal(mine.drive.table[tabulated], reference.drive.table[tabulated])
+        np.testing.assert_array_equal(mine.drive.grid(), reference.drive.table)  # the rest on demand
+        np.testing.assert_array_equal(mine.brake.grid(), reference.brake.table)
+        assert mine.drive.values == reference.drive.values
+
+
+def test_two_vehicles_get_full_tables(simulator):
+    """Under the voltage-dependent motor each power limit has its own vehicle: tabulated in full, as before."""
+    prepared = Prepared(_assembly(1, "voltage_dependent"), simulator.settings, True, lazy=True)
+    assert prepared.endurance.vehicle is not prepared.events.vehicle
+    assert all(table.lazy is None and np.isfinite(table.table).all()
+               for p in (prepared.events, prepared.endurance) for table in (p.drive, p.brake))
 
 
 def _reference_parameters(vehicle) -> np.ndarray:
