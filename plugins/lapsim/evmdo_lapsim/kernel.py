@@ -225,23 +225,31 @@ def _steady_arrays(steady) -> tuple[np.ndarray, np.ndarray]:
     return cached
 
 
+def _run_arguments(performance) -> tuple:
+    """What every run of ``performance`` passes ``kernel_lap.solve`` (vehicle, tables, steps, pack), built once and kept on it."""
+    cached = performance.__dict__.get("_kernel_run_arguments")
+    if cached is None:
+        vehicle, drive, brake = performance.vehicle, performance.drive, performance.brake
+        capability, inverse_square = _steady_arrays(performance.steady)
+        sag = np.array([vehicle.pack_open_circuit_V, vehicle.pack_resistance_ohm, vehicle.auxiliary_power_W,
+                        vehicle.chassis.inverter_efficiency, 1.0 if vehicle.voltage_dependent else 0.0])
+        cached = (vehicle_parameters(vehicle), drive.table, brake.table, (1.0 / drive.speed_step_mps, 1.0 / brake.speed_step_mps),
+                  (1.0 / drive.lateral_step_mps2, 1.0 / brake.lateral_step_mps2), capability, inverse_square,
+                  float(performance.steady.top_speed_mps), sag,
+                  (drive.lazy is not None, table_axes(drive), brake.lazy is not None, table_axes(brake)))
+        object.__setattr__(performance, "_kernel_run_arguments", cached)
+    return cached
+
+
 def solve_run(performance, lengths: np.ndarray, curvature: np.ndarray, start_speed_mps: float, closed: bool,
               charge_power_W: float, merge=None):
     """``kernel_lap.solve`` on a performance: (speeds, caps, envelope, per-wheel, per-segment, totals).
 
     ``merge`` is the earlier run's own tuple (``Run.kernel_arrays``).
     """
-    vehicle = performance.vehicle
-    capability, inverse_square = _steady_arrays(performance.steady)
-    steps = (1.0 / performance.drive.speed_step_mps, 1.0 / performance.brake.speed_step_mps)
-    lateral_steps = (1.0 / performance.drive.lateral_step_mps2, 1.0 / performance.brake.lateral_step_mps2)
-    sag = np.array([vehicle.pack_open_circuit_V, vehicle.pack_resistance_ohm, vehicle.auxiliary_power_W,
-                    vehicle.chassis.inverter_efficiency, 1.0 if vehicle.voltage_dependent else 0.0])
+    p, drive, brake, steps, lateral_steps, capability, inverse_square, top_speed, sag, lazy = _run_arguments(performance)
     merge_speed, merge_steady, merge_braking, merge_wheels, merge_segments = (
         _NO_MERGE if merge is None else (merge[0], merge[1], merge[2], merge[3], merge[4]))
-    drive, brake = performance.drive, performance.brake
-    return kernel_lap.solve(vehicle_parameters(vehicle), drive.table, brake.table, steps,
-                            lateral_steps, capability, inverse_square, float(performance.steady.top_speed_mps), lengths,
+    return kernel_lap.solve(p, drive, brake, steps, lateral_steps, capability, inverse_square, top_speed, lengths,
                             curvature, float(start_speed_mps), bool(closed), float(charge_power_W), merge_speed,
-                            merge_steady, merge_braking, merge_wheels, merge_segments, merge is not None, sag,
-                            drive.lazy is not None, table_axes(drive), brake.lazy is not None, table_axes(brake))
+                            merge_steady, merge_braking, merge_wheels, merge_segments, merge is not None, sag, *lazy)
