@@ -97,3 +97,13 @@ def test_role_bound_quantities_are_ignored_in_other_roles():
         "accumulator": VehicleContribution(role="accumulator", battery=battery),
         "spare_pack": VehicleContribution(role="spare_pack", battery=battery)})
     assert AnyRoleDrag().ignored_quantities(assembly) == [("spare_pack", "battery", None)]
+
+
+def test_contribution_cache_keys_keep_types_apart_as_json_did():
+    from evmdo.study.problem import _contribution_key
+
+    keys = [_contribution_key("aero", {"a": value, "b": "x"}) for value in (1, 1.0, True, "1")]
+    assert len(set(keys)) == 4  # 1, 1.0, True and "1" are different designs, as their JSON texts were
+    assert _contribution_key("aero", {"b": "x", "a": 1.0}) == keys[1]  # order of the items does not matter
+    assert _contribution_key("geartrain_front", {"a": 1.0, "b": "x"}) != keys[1]
+    assert isinstance(_contribution_key("aero", {"a": [1.0, 2.0]}), str)  # unhashable: the JSON text, as before
