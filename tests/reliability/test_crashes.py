@@ -83,8 +83,8 @@ def test_kill_9_of_the_main_process_leaves_no_orphans_and_resume_is_exact(study_
 def test_kill_9_of_a_worker_fails_its_point_only(study_dir):
     """A busy worker's point is recorded as failed (an idle one is replaced before it gets a point)."""
     run_dir = study_dir / "runs" / "toy_study" / "latest"
-    process = start_cli("study", "toy_study.yaml", "--no-progress", "--json", "--workers", "2", "--budget", "30",
-                        cwd=study_dir, env={"EVMDO_TOY_SLEEP_S": "0.2"}, stdout=-1)
+    process = start_cli("study", "toy_study.yaml", "--no-progress", "--json", "--workers", "2", "--budget", "16",
+                        cwd=study_dir, env={"EVMDO_TOY_SLEEP_S": "0.2"}, stdout=-1)  # 10 points (1 s) left at the kill
     wait_rows(run_dir, 6, process)
     worker = next(pid for pid in sorted(descendants(process.pid)) if process_name(pid) == "evmdo-worker")
     os.kill(worker, signal.SIGKILL)
@@ -92,7 +92,7 @@ def test_kill_9_of_a_worker_fails_its_point_only(study_dir):
     assert process.returncode == 0, err
     result = json.loads(out)
     failed = [r for r in rows_of(run_dir) if r[3] is not None]
-    assert result["evaluations"] == 30 and result["failed_evaluations"] == len(failed) <= 1
+    assert result["evaluations"] == 16 and result["failed_evaluations"] == len(failed) <= 1
     assert all(r[3] == "evaluation process killed by SIGKILL" for r in failed)
 
 
