@@ -1,6 +1,6 @@
 """Issue 13's speed table: this tree against v0.1.0, measured in one invocation.
 
-    python benchmarks/bench_speed.py [--rows lapsim,evaluation,study,sweep,chapter5,tests] [--repeats N] [--reference REV]
+    python benchmarks/bench_speed.py [--rows lapsim,evaluation,study,sweep,chapter5,tests,startup] [--repeats N] [--reference REV]
 
 The reference (default the tag ``v0.1.0``, commit a9f5fea) is exported with ``git archive`` and
 installed once into a cached virtual environment (``$EVMDO_BENCH_CACHE``, default
@@ -19,7 +19,9 @@ the ratio is what to read). Rows:
   budgets and at the 20-evaluation floor, extrapolated per evaluation beyond the per-study cost to the
   full budgets, plus the sweep row's 50-member estimate (printed so);
 - ``tests``: ``python -m pytest -q`` in each tree (``bash scripts/test.sh`` minus its install; the
-  reference venv gets its ``[test]`` extra once).
+  reference venv gets its ``[test]`` extra once);
+- ``startup``: ``evmdo plugins`` and ``evmdo study --help`` (as ``python -m evmdo.cli.main``), wall
+  and CPU (the child's user + system time), ``--repeats`` x 3 alternating pairs each.
 
 Rows run in the order given; the default is the three fast rows.
 
@@ -43,7 +45,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 PLUGINS = ("aero", "accumulator", "geartrain", "lapsim")
 GOALS_MS = {"lapsim": 2.0, "evaluation": 3.0, "study": 6000.0, "sweep": 90_000.0, "chapter5": 300_000.0,
-            "tests": 60_000.0}
+            "tests": 60_000.0, "startup": 500.0}
+STARTUP_COMMANDS = (("plugins",), ("study", "--help"))
 SWEEP_MEMBERS = 50
 
 LAPSIM_PROBE = """
@@ -212,6 +215,16 @@ def tests_seconds(python: Path, tree: Path) -> float:
     return elapsed
 
 
+def startup_ms(python: Path, words: tuple[str, ...]) -> tuple[float, float]:
+    """(wall, CPU) of one ``evmdo WORDS`` process in ms; CPU is the child's user + system time."""
+    before = os.times()
+    started = time.perf_counter()
+    subprocess.run([str(python), "-m", "evmdo.cli.main", *words], capture_output=True, check=True)
+    wall = time.perf_counter() - started
+    after = os.times()
+    return 1e3 * wall, 1e3 * ((after.children_user - before.children_user) + (after.children_system - before.children_system))
+
+
 def row(name: str, now: list[float], then: list[float], note: str = "") -> None:
     new, old = statistics.median(now), statistics.median(then)
     goal = GOALS_MS.get(name.split()[0]) if name.split()[-1] != "CPU" else None
@@ -279,6 +292,15 @@ def main() -> None:
     if "tests" in rows:
         then, now = [1e3 * tests_seconds(old_python, old_tree)], [1e3 * tests_seconds(new_python, ROOT)]
         row("tests", now, then, " (pytest after install)")
+    if "startup" in rows:
+        for words in STARTUP_COMMANDS:
+            now, then = [], []
+            for _ in range(3 * args.repeats):
+                then.append(startup_ms(old_python, words))
+                now.append(startup_ms(new_python, words))
+            label = f"startup `evmdo {' '.join(words)}`"
+            row(label, [wall for wall, _ in now], [wall for wall, _ in then])
+            row(f"{label} CPU", [cpu for _, cpu in now], [cpu for _, cpu in then])
 
 
 if __name__ == "__main__":

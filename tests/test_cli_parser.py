@@ -128,6 +128,22 @@ def test_only_words_that_need_the_plugins_load_them_to_parse():
         assert plugins_needed(argv), argv
 
 
+@pytest.mark.parametrize("words", [["study"], ["report"], ["lapsim"], ["lapsim load-spectrum"], ["runs"], ["runs", "show"],
+                                   ["init"], ["sensitivity"], ["schema"], ["plugins"]])
+def test_a_core_command_alone_parses_and_helps_as_the_whole_parser(words, capsys):
+    def help_of(parser):
+        with pytest.raises(SystemExit):
+            parser.parse_args([*words, "--help"])
+        return capsys.readouterr().out
+
+    whole = build_parser(get_plugin_manager())
+    alone = build_parser(only=words[0].split()[0])
+    assert help_of(alone) == help_of(whole)
+    if words == ["study"]:
+        argv = ["study", "s.yaml", "--workers", "2", "--budget", "9", "--json", "--track", "endurance=lap.csv"]
+        assert vars(parse(alone, argv)) == vars(parse(whole, argv))
+
+
 def test_a_core_commands_help_imports_no_plugin():
     import subprocess
     import sys
@@ -136,7 +152,8 @@ def test_a_core_commands_help_imports_no_plugin():
              "with contextlib.redirect_stdout(io.StringIO()) as out, contextlib.suppress(SystemExit):\n"
              "    main(['study', '--help'])\n"
              "assert 'usage: evmdo study' in out.getvalue()\n"
-             "print(sorted({name.split('.')[0] for name in sys.modules if name.startswith('evmdo_')}))")
+             "print(sorted({name.split('.')[0] for name in sys.modules if name.startswith('evmdo_')}),"
+             " 'evmdo.contracts' in sys.modules)")
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
-    assert done.stdout.strip() == "[]"  # no plugin module: the parser of a core command needs none
+    assert done.stdout.strip() == "[] False"  # no plugin module, no contract: the parser of a core command needs none

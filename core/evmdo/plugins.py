@@ -6,6 +6,7 @@ import os
 import types
 from dataclasses import dataclass, field
 from importlib import metadata
+from typing import TYPE_CHECKING
 
 import pluggy
 
@@ -13,7 +14,9 @@ from . import hookspecs
 from .commands import PluginCommand
 from .errors import PluginError
 from .registration import COMMANDS, SIMULATORS, SUBSYSTEMS, Registration, api_incompatibility, collect
-from .subsystem import LapSimulator, Subsystem
+
+if TYPE_CHECKING:  # the contracts load with the first subsystem or simulator, not with the manager
+    from .subsystem import LapSimulator, Subsystem
 
 ENTRY_POINT_GROUP = "evmdo"
 SELECT_VARIABLE = "EVMDO_PLUGINS"

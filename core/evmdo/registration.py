@@ -8,22 +8,26 @@ keeps it). What fails is reported by plugin and reason; the rest keeps working.
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pluggy
 
 from .commands import PluginCommand
-from .contracts import SubsystemSpec
 from .hookspecs import API_VERSION
-from .subsystem import LapSimulator, Subsystem
+
+if TYPE_CHECKING:
+    from .subsystem import LapSimulator, Subsystem
 
 Report = Callable[[str, str], None]
 """(plugin name, reason) -> None: how a failed registration is reported."""
 
 
 def _subsystem_name(subsystem: Subsystem) -> str:
+    from .contracts import SubsystemSpec
+
     spec = subsystem.spec
     if not isinstance(spec, SubsystemSpec):
         raise TypeError(f"its spec is a {type(spec).__name__}, not a SubsystemSpec")
@@ -38,16 +42,27 @@ def _simulator_name(simulator: LapSimulator) -> str:
 
 @dataclass(frozen=True)
 class Registration:
-    """One ``evmdo_register_*`` hook: what it registers and the name each registration is known by."""
+    """One ``evmdo_register_*`` hook: what it registers and the name each registration is known by.
+
+    ``expected`` is the class a registration must be an instance of, or its ``"module:Class"`` name,
+    imported when the hook is first collected (the subsystem classes import the contracts, which
+    the command line's parser does not need).
+    """
 
     hook: str
     kind: str
-    expected: type
+    expected: type | str
     name_of: Callable[[Any], str]
 
+    def expected_type(self) -> type:
+        if isinstance(self.expected, type):
+            return self.expected
+        module, _, name = self.expected.partition(":")
+        return getattr(importlib.import_module(module), name)
 
-SUBSYSTEMS = Registration("evmdo_register_subsystems", "subsystem", Subsystem, _subsystem_name)
-SIMULATORS = Registration("evmdo_register_simulators", "simulator", LapSimulator, _simulator_name)
+
+SUBSYSTEMS = Registration("evmdo_register_subsystems", "subsystem", "evmdo.subsystem:Subsystem", _subsystem_name)
+SIMULATORS = Registration("evmdo_register_simulators", "simulator", "evmdo.subsystem:LapSimulator", _simulator_name)
 COMMANDS = Registration("evmdo_register_commands", "command", PluginCommand, lambda c: f"{c.group} {c.name}")
 REGISTRATIONS = (SUBSYSTEMS, SIMULATORS, COMMANDS)
 
@@ -56,6 +71,7 @@ def collect(manager: pluggy.PluginManager, registration: Registration, report: R
     """Everything the plugins register through ``registration.hook``, by name, in registration order."""
     owners: dict[str, str] = {}
     accepted: dict[str, Any] = {}
+    expected = registration.expected_type()
     plugins = manager.get_plugins()
     for impl in getattr(manager.hook, registration.hook).get_hookimpls():
         plugin_name = impl.plugin_name
@@ -64,8 +80,8 @@ def collect(manager: pluggy.PluginManager, registration: Registration, report: R
 
         def register(item: Any, staged: dict[str, Any] = staged, problems: list[str] = problems,
                      plugin_name: str = plugin_name) -> None:
-            if not isinstance(item, registration.expected):
-                problems.append(f"registered a {type(item).__name__}, not a {registration.expected.__name__}")
+            if not isinstance(item, expected):
+                problems.append(f"registered a {type(item).__name__}, not a {expected.__name__}")
                 return
             try:
                 name = registration.name_of(item)

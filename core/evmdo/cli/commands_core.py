@@ -8,11 +8,9 @@ from pathlib import Path
 
 import yaml
 
-from ..contracts import Targets
 from ..errors import InputError, shorten
 from ..io import load_yaml, parse_model
 from ..plugins import EvmdoPluginManager
-from ..schema import json_schemas
 from .format import key_values, quantity
 from .util import plugin_call, table
 
@@ -28,6 +26,8 @@ def plugins(args: argparse.Namespace, manager: EvmdoPluginManager):
 
 
 def schema(args: argparse.Namespace, manager: EvmdoPluginManager):
+    from ..schema import json_schemas  # the contracts: imported by the commands that use them, not by the parser
+
     schemas = json_schemas(args.names)
     if args.output:
         args.output.mkdir(parents=True, exist_ok=True)
@@ -63,6 +63,8 @@ def _evaluate(subsystem, path: Path, overrides: list[str]):
 
 
 def _optimize(subsystem, path: Path, overrides: list[str]):
+    from ..contracts import Targets
+
     targets = parse_model(Targets, load_yaml(path, overrides), str(path))
     try:  # the core's protocol validates targets, options and solver
         response = plugin_call(f"subsystem '{subsystem.spec.name}'", subsystem.optimize, targets)
@@ -73,6 +75,8 @@ def _optimize(subsystem, path: Path, overrides: list[str]):
 
 def spec_document(subsystem) -> dict:
     """The spec as JSON, with the JSON schema of its options model."""
+    from ..contracts import Targets
+
     document = subsystem.spec.model_dump()
     model = subsystem.spec.options_model
     document["options"] = model.model_json_schema() if model is not None else None

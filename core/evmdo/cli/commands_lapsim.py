@@ -1,4 +1,8 @@
-"""``evmdo lapsim VEHICLE.yaml`` and ``evmdo lapsim load-spectrum VEHICLE.yaml``: parsers and handlers."""
+"""``evmdo lapsim VEHICLE.yaml`` and ``evmdo lapsim load-spectrum VEHICLE.yaml``: parsers and handlers.
+
+The contracts, the vehicle assembly and the plots are imported where they are used: the parser
+module of every other command imports this one, and ``evmdo study --help`` needs none of them.
+"""
 
 from __future__ import annotations
 
@@ -6,12 +10,8 @@ import argparse
 import json
 from pathlib import Path
 
-from ..competition import track_overrides
-from ..contracts import EVENTS
 from ..errors import InputError
-from ..plotting import parse_formats
 from ..plugins import EvmdoPluginManager
-from ..vehicle import assemble_vehicle, load_vehicle_file
 from .format import number, quantity
 from .util import DeprecatedAlias, plugin_call, sourced, table
 
@@ -19,6 +19,8 @@ from .util import DeprecatedAlias, plugin_call, sourced, table
 def _parse_events(raw: str | None) -> list[str] | None:
     if raw is None:
         return None
+    from ..contracts import EVENTS
+
     events = [e.strip() for e in raw.split(",") if e.strip()]
     unknown = [e for e in events if e not in EVENTS]
     if unknown:
@@ -60,6 +62,8 @@ def add_lapsim_arguments(parser: argparse.ArgumentParser) -> None:
 
 def add_load_spectrum_arguments(parser: argparse.ArgumentParser) -> None:
     """``evmdo lapsim load-spectrum VEHICLE.yaml`` options."""
+    from ..contracts import EVENTS
+
     _vehicle_arguments(parser)
     events_option(parser, default="autocross", metavar="EVENT", choices=[e for e in EVENTS if e != "efficiency"],
                   help="the one event repeated (default autocross)")
@@ -69,10 +73,15 @@ def add_load_spectrum_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _vehicle_config(args: argparse.Namespace) -> dict:
     """The vehicle file with its overrides: read before any plugin loads, so that a bad file fails fast."""
+    from ..competition import track_overrides
+    from ..vehicle import load_vehicle_file
+
     return load_vehicle_file(args.vehicle, args.overrides + track_overrides(args.tracks))
 
 
 def _assembly(args: argparse.Namespace, manager: EvmdoPluginManager, config: dict | None = None):
+    from ..vehicle import assemble_vehicle
+
     config = _vehicle_config(args) if config is None else config
     return assemble_vehicle(config, manager, str(args.vehicle))
 
@@ -102,6 +111,8 @@ def render_competition(result: dict) -> str:
 
 
 def lapsim(args: argparse.Namespace, manager: EvmdoPluginManager):
+    from ..plotting import parse_formats
+
     events = _parse_events(args.events)
     formats = parse_formats(args.formats)
     config = _vehicle_config(args)

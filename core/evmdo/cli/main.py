@@ -23,9 +23,8 @@ from pydantic import ValidationError
 from ..errors import CheckFailed, EvmdoError, InputError, Interrupted, shorten
 from ..io import validation_message
 from ..plugins import get_plugin_manager
-from ..subsystem import IgnoredQuantityWarning
 from .format import human
-from .parser import build_parser, parse, plugin_groups, plugins_needed  # noqa: F401  (build_parser, plugin_groups: public API)
+from .parser import build_parser, core_command, parse, plugin_groups  # noqa: F401  (build_parser, plugin_groups: public API)
 
 EXIT_INTERNAL = 1
 EXIT_BAD_INPUT = 2
@@ -45,7 +44,8 @@ def emit(result: Any, as_json: bool, render=None) -> None:
 def run(argv: Sequence[str] | None = None) -> int:
     manager = get_plugin_manager()
     words = list(sys.argv[1:] if argv is None else argv)
-    args = parse(build_parser(manager if plugins_needed(words) else None), words)
+    command = core_command(words)
+    args = parse(build_parser(manager) if command is None else build_parser(only=command), words)
     try:
         result, render = args._handler(args, manager)
     except CheckFailed as failed:  # the report first, then main()'s one line naming what failed (exit 2)
@@ -61,6 +61,8 @@ def _one_line_warnings() -> None:
     default = warnings.showwarning
 
     def show(message, category, filename, lineno, file=None, line=None):
+        from ..subsystem import IgnoredQuantityWarning  # here: the parser of most commands imports no contract
+
         if issubclass(category, IgnoredQuantityWarning):
             print(f"evmdo: warning: {message}", file=sys.stderr)
         else:

@@ -83,13 +83,20 @@ def listing(title: str, entries: list[tuple[str, str, argparse.ArgumentParser]])
     return "\n".join(lines)
 
 
-def build_parser(manager: EvmdoPluginManager | None = None) -> argparse.ArgumentParser:
-    """The command-line parser; with ``manager``, the subsystems and the plugins' commands too."""
+def build_parser(manager: EvmdoPluginManager | None = None, only: str | None = None) -> argparse.ArgumentParser:
+    """The command-line parser; with ``manager``, the subsystems and the plugins' commands too.
+
+    ``only`` (a core command other than ``subsystem``, see :func:`core_command`) builds that
+    command's sub-parser alone: it parses that command's words as the whole parser does.
+    """
     common = common_options(top=False)
     parser = Parser(prog="evmdo", description="MDO of electric race cars by ATC.", parents=[common_options(top=True)])
     parser.add_argument("--version", action=VersionAction, manager=manager,
                         help="print the versions of the core and of every plugin, and exit")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    if only is not None:
+        SINGLE_COMMAND_PARSERS[only](sub, common)
+        return parser
     commands = manager.commands() if manager is not None else []
     _add_plugins_and_schema(sub, common)
     _add_subsystem(sub, common, manager, commands)
@@ -203,19 +210,31 @@ def _add_sensitivity(sub, common) -> None:
     leaf(commands_sensitivity.add_parser(sub, common), commands_sensitivity.sensitivity, "sensitivity", reads_yaml=True)
 
 
-def plugins_needed(argv: list[str]) -> bool:
-    """Whether parsing ``argv`` needs the plugins: the subsystems' names, the plugins' commands, ``--version``, the top-level help.
+SINGLE_COMMAND_PARSERS = {"plugins": _add_plugins_and_schema, "schema": _add_plugins_and_schema, "lapsim": _add_lapsim,
+                          "study": _add_study_and_report, "report": _add_study_and_report, "runs": _add_runs,
+                          "init": _add_init, "sensitivity": _add_sensitivity}
 
-    A core command other than ``subsystem`` parses the same without them (a plugin group may not
-    shadow a core command), so its parser is built without loading a plugin: ``evmdo study --help``
-    imports no subsystem, and a command's handler loads the plugins it uses when it uses them.
+
+def core_command(argv: list[str]) -> str | None:
+    """The core command ``argv`` runs when its parser needs no plugin (None: build the whole parser).
+
+    The whole parser needs the plugins: the subsystems' names, the plugins' commands, ``--version``
+    and the top-level help. A core command other than ``subsystem`` parses the same without them
+    (a plugin group may not shadow a core command), and without the other commands' parsers:
+    ``evmdo study --help`` imports no plugin and no contract; the command's handler loads what it
+    uses when it uses it.
     """
     try:
         words, _ = extract_overrides(argv)
     except InputError:
-        return True  # parse() reports it, after the plugins loaded as always
+        return None  # parse() reports it, after the plugins loaded as always
     command = next((word for word in words if word not in TOP_LEVEL_FLAGS), None)
-    return command not in CORE_COMMANDS or command == "subsystem"
+    return command if command in SINGLE_COMMAND_PARSERS else None
+
+
+def plugins_needed(argv: list[str]) -> bool:
+    """Whether parsing ``argv`` needs the plugins (see :func:`core_command`)."""
+    return core_command(argv) is None
 
 
 def plugin_groups(commands: list[PluginCommand]) -> dict[str, list[PluginCommand]]:
