@@ -12,7 +12,7 @@ keeps it in the subsystem's bounded response cache, so that repeated targets cos
 from __future__ import annotations
 
 import time
-from collections.abc import Hashable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Generic, TypeVar, cast
 
@@ -82,34 +82,25 @@ def parse_options(subsystem: Subsystem, raw: Mapping[str, Any] | BaseModel | Non
         if raw:
             raise InputError(f"{spec.name} takes no options", key="options", value=dict(raw))
         return None
+    options = dict(raw or {})
     if not model.model_config.get("frozen"):  # a mutable options model: every call gets its own
-        return parse_model(model, dict(raw or {}), spec.name, "options")
-    key = (model, _frozen(dict(raw or {})))  # the model too: a subsystem copied by with_data shares this cache
-    cache = subsystem.__dict__.get("_evmdo_options")
-    if cache is None:
-        cache = subsystem.__dict__["_evmdo_options"] = BoundedCache(OPTIONS_CACHE_SIZE)
-    parsed = cache.get(key)
+        return parse_model(model, options, spec.name, "options")
+    try:  # the items as given (a reordered mapping is a miss, not a wrong hit); types kept apart: 1, 1.0, True
+        key = (model, tuple([(name, value.__class__, value) for name, value in options.items()]))
+        cache = subsystem.__dict__.setdefault("_evmdo_options", {})
+        parsed = cache.get(key)
+    except TypeError:  # a nested (unhashable) value: validated every call
+        return parse_model(model, options, spec.name, "options")
     if parsed is None:
-        parsed = parse_model(model, dict(raw or {}), spec.name, "options")
-        cache.put(key, parsed)
+        parsed = parse_model(model, options, spec.name, "options")
+        if len(cache) >= OPTIONS_CACHE_SIZE:
+            cache.clear()
+        cache[key] = parsed
     return parsed
 
 
 #: Parsed options kept per subsystem: a study sends the same few option sets with every evaluation.
 OPTIONS_CACHE_SIZE = 64
-
-
-def _frozen(value: Any) -> Hashable:
-    """``value`` (options as parsed from YAML or JSON) as a hashable key; types kept apart (1, 1.0, True)."""
-    if isinstance(value, Mapping):
-        return ("mapping", tuple(sorted(((str(key), type(key).__name__), _frozen(item)) for key, item in value.items())))
-    if isinstance(value, (list, tuple)):
-        return (type(value).__name__, tuple(_frozen(item) for item in value))
-    try:
-        hash(value)
-    except TypeError:
-        return ("repr", type(value).__name__, repr(value))
-    return (type(value).__name__, value)
 
 
 class LocalProblem(Generic[Options]):
