@@ -58,8 +58,9 @@ class Prepared:
                  lazy: bool = False):
         """``shared``: where both power limits drive one vehicle (the fixed-600 V motor), tabulate them in one
         kernel pass (``envelope.performance_pair``: the same tables); False tabulates each on its own.
-        ``lazy`` (compiled, one vehicle): lazy tables, each node tabulated when a run first reads it
-        (``envelope.AccelerationTable``; what :meth:`LapSim.simulate` uses: its runs read about half)."""
+        ``lazy`` (compiled): lazy tables, each node tabulated when a run first reads it, from the vehicle
+        and power limit of its own table (``envelope.AccelerationTable``; what :meth:`LapSim.simulate`
+        uses: its runs read about half)."""
         built = build_vehicle(assembly, settings.aero_speed_step_mps, compiled)
         steps = (settings.speed_step_mps, settings.lateral_step_mps2)
         auxiliary = built.auxiliary_power_W
@@ -74,8 +75,9 @@ class Prepared:
             self.events, self.endurance = performance_pair(self.vehicle, power_limit - auxiliary, endurance_limit - auxiliary, *steps,
                                                            lazy=lazy)
             return
-        self.events = performance(self.vehicle, power_limit - auxiliary, *steps, compiled=compiled)
-        self.endurance = performance(endurance_vehicle, endurance_limit - auxiliary, *steps, brake=self.events.brake, compiled=compiled)
+        self.events = performance(self.vehicle, power_limit - auxiliary, *steps, compiled=compiled, lazy=lazy)
+        self.endurance = performance(endurance_vehicle, endurance_limit - auxiliary, *steps, brake=self.events.brake, compiled=compiled,
+                                     lazy=lazy)
 
 
 class LapSim(LapSimulator):

@@ -99,12 +99,21 @@ def test_lazy_tables_hold_the_full_tables_values(simulator, seed):
         assert mine.drive.values == reference.drive.values
 
 
-def test_two_vehicles_get_full_tables(simulator):
-    """Under the voltage-dependent motor each power limit has its own vehicle: tabulated in full, as before."""
-    prepared = Prepared(_assembly(1, "voltage_dependent"), simulator.settings, True, lazy=True)
-    assert prepared.endurance.vehicle is not prepared.events.vehicle
-    assert all(table.lazy is None and np.isfinite(table.table).all()
-               for p in (prepared.events, prepared.endurance) for table in (p.drive, p.brake))
+def test_two_vehicles_get_lazy_tables_of_their_own(simulator):
+    """Under the voltage-dependent motor each power limit has its own vehicle: each lazy table tabulates
+    from its own (the shared brake table from the events' vehicle), as the full tables are built."""
+    assembly = _assembly(1, "voltage_dependent")
+    lazy, full = Prepared(assembly, simulator.settings, True, lazy=True), Prepared(assembly, simulator.settings, True)
+    assert lazy.endurance.vehicle is not lazy.events.vehicle and lazy.endurance.brake is lazy.events.brake
+    assert lazy.endurance.drive.lazy[0] is lazy.endurance.vehicle and lazy.endurance.brake.lazy[0] is lazy.events.vehicle
+    for name, performance in (("autocross", lazy.events), ("endurance", lazy.endurance)):
+        ev.solve_run(performance, simulator.track(name, assembly.competition), 0.0, name == "endurance")
+    for mine, reference in ((lazy.events, full.events), (lazy.endurance, full.endurance)):
+        tabulated = np.isfinite(mine.drive.table)
+        assert 0 < tabulated.sum() < tabulated.size
+        np.testing.assert_array_equal(mine.drive.table[tabulated], reference.drive.table[tabulated])
+        np.testing.assert_array_equal(mine.drive.grid(), reference.drive.table)
+        np.testing.assert_array_equal(mine.brake.grid(), reference.brake.table)
 
 
 def _reference_parameters(vehicle) -> np.ndarray:
