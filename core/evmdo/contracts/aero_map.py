@@ -170,7 +170,7 @@ class AeroMap(Contract):
         scalars = (air_density_kgpm3, static_ride_height_front_mm, static_ride_height_rear_mm)
         if not all(math.isfinite(float(v)) for v in scalars) or not air_density_kgpm3 > 0:
             raise ValueError(f"air density {air_density_kgpm3} and static ride heights must be finite, the density positive")
-        if not isinstance(node_source, NodeSource):
+        if not (callable(getattr(node_source, "nodes", None)) and callable(getattr(node_source, "grids", None))):
             raise TypeError(f"node_source must have nodes() and grids(), got {type(node_source).__name__}")
         checked = {}
         for name, axis in zip(AXES, axes):
@@ -182,10 +182,15 @@ class AeroMap(Contract):
                                        static_ride_height_front_mm=float(static_ride_height_front_mm),
                                        static_ride_height_rear_mm=float(static_ride_height_rear_mm), source=str(source))
         size = math.prod(aero_map.grid_shape)
-        aero_map._node_source = node_source
-        aero_map._node_values = np.zeros((len(GRIDS), size))
-        aero_map._node_known = np.zeros(size, dtype=bool)
+        aero_map._lazy_state().update(_node_source=node_source, _node_values=np.zeros((len(GRIDS), size)),
+                                             _node_known=np.zeros(size, dtype=bool))
         return aero_map
+
+    def _lazy_state(self) -> dict[str, Any]:
+        """The private attributes as one dict: reading them one by one goes through pydantic's ``__getattr__``, slower."""
+        private = self.__pydantic_private__
+        assert private is not None  # the class declares private attributes: pydantic always sets them
+        return private
 
     @property
     def grid_shape(self) -> tuple[int, int, int]:
@@ -196,7 +201,7 @@ class AeroMap(Contract):
     @property
     def is_lazy(self) -> bool:
         """Whether the grids are still to be computed (built by :meth:`lazy` and not yet materialised)."""
-        return self._node_source is not None
+        return self._lazy_state()["_node_source"] is not None
 
     def nodes(self, flat_indices: Any) -> np.ndarray:
         """The :data:`GRIDS` at flat node indices (C order): an array [grid, index], computed once per node."""
@@ -209,7 +214,8 @@ class AeroMap(Contract):
 
     def fill_nodes(self, flat_indices: np.ndarray) -> None:
         """Compute the nodes of ``flat_indices`` not yet known, in one call of the source (nothing on a full map)."""
-        source, values, known = self._node_source, self._node_values, self._node_known
+        private = self._lazy_state()
+        source, values, known = private["_node_source"], private["_node_values"], private["_node_known"]
         if source is None or values is None or known is None:
             return
         flat = np.asarray(flat_indices, dtype=np.intp).ravel()
@@ -228,11 +234,12 @@ class AeroMap(Contract):
 
         :meth:`fill_nodes` fills them in place. A full map gives its grids and an all-true mask.
         """
-        if self._node_values is None or self._node_known is None:
+        private = self._lazy_state()
+        if private["_node_values"] is None or private["_node_known"] is None:
             values = np.stack([getattr(self, name).ravel() for name in GRIDS])
             known = np.ones(values.shape[1], dtype=bool)
         else:
-            values, known = self._node_values.view(), self._node_known.view()
+            values, known = private["_node_values"].view(), private["_node_known"].view()
         values.setflags(write=False)
         known.setflags(write=False)
         return values, known

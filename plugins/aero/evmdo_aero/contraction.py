@@ -76,34 +76,40 @@ if numba is not None:
         grids, length, count = weights.shape[0], weights.shape[1], first_index.size
         total = np.zeros((grids, count))
         products = np.empty((4, length))
+        nodes = np.empty(4, dtype=np.int64)
+        rows = np.empty(4, dtype=np.int64)  # which products each node of a group uses: nodes of one row share them
         for g in range(grids):
             weight = weights[g]
             for start in range(0, count, 4):  # four nodes at once: four independent fused chains
-                n0, n1, n2, n3 = start, min(start + 1, count - 1), min(start + 2, count - 1), min(start + 3, count - 1)
-                a0, a1, a2, a3 = (first[g, first_index[n0]], first[g, first_index[n1]], first[g, first_index[n2]],
-                                  first[g, first_index[n3]])
-                b0, b1, b2, b3 = (second[g, second_index[n0]], second[g, second_index[n1]], second[g, second_index[n2]],
-                                  second[g, second_index[n3]])
-                c0, c1, c2, c3 = (last[g, last_index[n0]], last[g, last_index[n1]], last[g, last_index[n2]],
-                                  last[g, last_index[n3]])
-                for i in range(length):  # the grid's products (weight * first) * second, vectorised
-                    products[0, i] = (weight[i] * a0[i]) * b0[i]
-                    products[1, i] = (weight[i] * a1[i]) * b1[i]
-                    products[2, i] = (weight[i] * a2[i]) * b2[i]
-                    products[3, i] = (weight[i] * a3[i]) * b3[i]
+                distinct = 0
+                for k in range(4):
+                    node = min(start + k, count - 1)
+                    nodes[k] = node
+                    if k > 0 and first_index[node] == first_index[nodes[k - 1]] and \
+                            second_index[node] == second_index[nodes[k - 1]]:
+                        rows[k] = rows[k - 1]
+                        continue
+                    a, b = first[g, first_index[node]], second[g, second_index[node]]
+                    for i in range(length):  # the grid's products (weight * first) * second, vectorised
+                        products[distinct, i] = (weight[i] * a[i]) * b[i]
+                    rows[k] = distinct
+                    distinct += 1
+                p0, p1, p2, p3 = products[rows[0]], products[rows[1]], products[rows[2]], products[rows[3]]
+                c0, c1, c2, c3 = (last[g, last_index[nodes[0]]], last[g, last_index[nodes[1]]], last[g, last_index[nodes[2]]],
+                                  last[g, last_index[nodes[3]]])
                 t0 = t1 = t2 = t3 = 0.0
                 for b in range(blocks.size - 1):
                     s0 = s1 = s2 = s3 = 0.0
                     for i in range(blocks[b], blocks[b + 1]):
-                        s0 = _fma(products[0, i], c0[i], s0)
-                        s1 = _fma(products[1, i], c1[i], s1)
-                        s2 = _fma(products[2, i], c2[i], s2)
-                        s3 = _fma(products[3, i], c3[i], s3)
+                        s0 = _fma(p0[i], c0[i], s0)
+                        s1 = _fma(p1[i], c1[i], s1)
+                        s2 = _fma(p2[i], c2[i], s2)
+                        s3 = _fma(p3[i], c3[i], s3)
                     if b == 0:
                         t0, t1, t2, t3 = s0, s1, s2, s3
                     else:
                         t0, t1, t2, t3 = t0 + s0, t1 + s1, t2 + s2, t3 + s3
-                total[g, n0], total[g, n1], total[g, n2], total[g, n3] = t0, t1, t2, t3
+                total[g, nodes[0]], total[g, nodes[1]], total[g, nodes[2]], total[g, nodes[3]] = t0, t1, t2, t3
         return total
 
 

@@ -139,18 +139,18 @@ def _on_nodes(aero_map: AeroMap, speed_mps, q, rate_front, rate_rear, added_fron
     iterations = 1 if shape[1] == shape[2] == 1 else FIXED_POINT_ITERATIONS
     values, known = aero_map.node_buffers()
     count = speed_mps.size
-    front = np.full(count, float(aero_map.static_ride_height_front_mm))
-    rear = np.full(count, float(aero_map.static_ride_height_rear_mm))
-    target_front, target_rear = np.full(count, np.nan), np.full(count, np.nan)
+    state = np.empty((9, count))  # speeds, q, ride heights, their targets, then lift, drag, share
+    state[0], state[1] = speed_mps, q
+    state[2], state[3] = aero_map.static_ride_height_front_mm, aero_map.static_ride_height_rear_mm
+    state[4:6] = np.nan
     constants = np.array([aero_map.static_ride_height_front_mm, aero_map.static_ride_height_rear_mm, rate_front, rate_rear,
-                          added_front, added_lift, FIXED_POINT_TOLERANCE_MM], dtype=float)
-    progress, missing = np.zeros(2, dtype=np.int64), np.empty(8 * (1 + len(PREFETCH_FRACTIONS)) * count, dtype=np.int64)  # corners per speed
-    lift, drag, share = np.empty(count), np.empty(count), np.empty(count)
+                          added_front, added_lift, FIXED_POINT_TOLERANCE_MM, iterations], dtype=float)
+    progress = np.zeros(2, dtype=np.int64)
+    missing = np.empty(8 * (1 + len(PREFETCH_FRACTIONS)) * count, dtype=np.int64)  # corners per speed
     flat_values = values.reshape(-1)
-    while needed := aero_table_on_nodes(axes, shape, flat_values, known, speed_mps, q, constants, iterations, front, rear,
-                                        target_front, target_rear, progress, missing, lift, drag, share):
+    while needed := aero_table_on_nodes(axes, shape, flat_values, known, constants, state, progress, missing):
         aero_map.fill_nodes(missing[:needed])
-    return front, rear, lift, drag, share
+    return state[2], state[3], state[6], state[7], state[8]
 
 
 def _ride_heights(aero_map: AeroMap, axes, lift, share, speed_mps, q, rate_front, rate_rear, added_front, added_lift,

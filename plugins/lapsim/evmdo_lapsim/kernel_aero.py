@@ -115,16 +115,16 @@ PREFETCH_FRACTIONS = (0.5, 0.75, 0.875, 1.0)
 
 
 @njit
-def aero_table_on_nodes(axes, shape, values, known, speeds, q, constants, iterations, front, rear, target_front,
-                        target_rear, progress, missing, lift, drag, share):
+def aero_table_on_nodes(axes, shape, values, known, constants, state, progress, missing):
     """:func:`aero_table` on a map known only at some nodes: stops when it needs others, resumes where it stopped.
 
     ``axes``: the three axes, flat; ``values``: lift, drag and share at every node, flat (grid after
     grid), read only where ``known``; ``constants``: static front and rear ride heights, heave
-    rates front and rear, the increments' front and total downforce areas, the tolerance. State
-    between calls: ``front``/``rear`` (ride heights, start static), ``target_front``/``target_rear``
-    (the last undamped targets, NaN before the first iteration) and ``progress`` ([iterations done,
-    1 once converged]). Before each iteration (all its interpolation cells are fixed by the ride
+    rates front and rear, the increments' front and total downforce areas, the tolerance, the
+    iteration limit. ``state`` rows (one column per speed; few arguments: each costs at every
+    call): the speeds, their dynamic pressures, the ride heights front and rear (start static),
+    the last undamped targets front and rear (NaN before the first iteration), then the results
+    lift, drag and share; ``progress``: [iterations done, 1 once converged]. Before each iteration (all its interpolation cells are fixed by the ride
     heights it starts from) and before the final coefficients, the cells' unknown corners go to
     ``missing`` and their count is returned: the caller fills them and calls again (with them, the
     corners of the cells the iteration heads for, to save calls: whether known or not changes no
@@ -132,12 +132,14 @@ def aero_table_on_nodes(axes, shape, values, known, speeds, q, constants, iterat
     :func:`aero_table`'s, value for value.
     """
     static_front, static_rear, rate_front, rate_rear = constants[0], constants[1], constants[2], constants[3]
-    added_front, added_lift, tolerance = constants[4], constants[5], constants[6]
+    added_front, added_lift, tolerance, iterations = constants[4], constants[5], constants[6], int(constants[7])
+    speeds, q, front, rear, target_front, target_rear = state[0], state[1], state[2], state[3], state[4], state[5]
+    lift, drag, share = state[6], state[7], state[8]
     speed_count, front_count, rear_count = shape
     front_at, rear_at = speed_count, speed_count + front_count
     size = speed_count * front_count * rear_count
     drag_at, share_at = size, 2 * size
-    count = speeds.size
+    count = state.shape[1]
     damping = 1.0 if iterations == 1 else 0.5
     while True:
         needed = 0
