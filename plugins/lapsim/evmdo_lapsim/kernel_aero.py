@@ -43,6 +43,15 @@ def _trilinear(flat, grid_at, shape, speed_weights, front_weights, rear_weights)
     return total
 
 
+@njit(inline=True)
+def _sprung_ride_heights(q, lift, front_share, static_front, static_rear, rate_front, rate_rear, added_front, added_lift):
+    """Front and rear ride heights (mm) where the springs carry the map's and the increments' downforce at ``q``."""
+    downforce = q * lift
+    front = static_front - 1000.0 * downforce * front_share / rate_front - 1000.0 * q * added_front / rate_front
+    rear = static_rear - 1000.0 * downforce * (1 - front_share) / rate_rear - 1000.0 * q * (added_lift - added_front) / rate_rear
+    return front, rear
+
+
 @njit
 def aero_table(flat, shape, speeds, q, static_front, static_rear, rate_front, rate_rear, added_front, added_lift,
                iterations, tolerance):
@@ -65,12 +74,10 @@ def aero_table(flat, shape, speeds, q, static_front, static_rear, rate_front, ra
         for s in range(count):
             at_speed = _weights(flat, 0, speed_count, speeds[s])
             at_front, at_rear = _weights(flat, front_at, front_count, front[s]), _weights(flat, rear_at, rear_count, rear[s])
-            downforce = q[s] * _trilinear(flat, lift_at, shape, at_speed, at_front, at_rear)
-            front_share = _trilinear(flat, share_at, shape, at_speed, at_front, at_rear)
-            new_front[s] = (static_front - 1000.0 * downforce * front_share / rate_front
-                            - 1000.0 * q[s] * added_front / rate_front)
-            new_rear[s] = (static_rear - 1000.0 * downforce * (1 - front_share) / rate_rear
-                           - 1000.0 * q[s] * (added_lift - added_front) / rate_rear)
+            new_front[s], new_rear[s] = _sprung_ride_heights(
+                q[s], _trilinear(flat, lift_at, shape, at_speed, at_front, at_rear),
+                _trilinear(flat, share_at, shape, at_speed, at_front, at_rear),
+                static_front, static_rear, rate_front, rate_rear, added_front, added_lift)
             change = max(change, abs(new_front[s] - front[s]), abs(new_rear[s] - rear[s]))
         for s in range(count):
             front[s] += damping * (new_front[s] - front[s])
@@ -158,12 +165,10 @@ def aero_table_on_nodes(axes, shape, values, known, constants, state, progress, 
         for s in range(count):
             at_speed = _weights(axes, 0, speed_count, speeds[s])
             at_front, at_rear = _weights(axes, front_at, front_count, front[s]), _weights(axes, rear_at, rear_count, rear[s])
-            downforce = q[s] * _trilinear(values, 0, shape, at_speed, at_front, at_rear)
-            front_share = _trilinear(values, share_at, shape, at_speed, at_front, at_rear)
-            target_front[s] = (static_front - 1000.0 * downforce * front_share / rate_front
-                               - 1000.0 * q[s] * added_front / rate_front)
-            target_rear[s] = (static_rear - 1000.0 * downforce * (1 - front_share) / rate_rear
-                              - 1000.0 * q[s] * (added_lift - added_front) / rate_rear)
+            target_front[s], target_rear[s] = _sprung_ride_heights(
+                q[s], _trilinear(values, 0, shape, at_speed, at_front, at_rear),
+                _trilinear(values, share_at, shape, at_speed, at_front, at_rear),
+                static_front, static_rear, rate_front, rate_rear, added_front, added_lift)
             change = max(change, abs(target_front[s] - front[s]), abs(target_rear[s] - rear[s]))
         for s in range(count):
             front[s] += damping * (target_front[s] - front[s])
