@@ -207,6 +207,8 @@ def tests_seconds(python: Path, tree: Path) -> float:
         subprocess.run([str(python), "-m", "pip", "install", "--quiet", "-e", f"{tree}[test]", *extras], check=True)
     # as each tree's scripts/test.sh runs it: one worker per core where the tree has pytest-xdist
     parallel = ["-n", "auto", "--dist", "loadfile"] if "pytest-xdist" in (tree / "pyproject.toml").read_text() else []
+    if (tree / "tests" / "evmdo_test_support" / "scheduling.py").exists():  # the longest files first, as test.sh asks
+        parallel += ["-p", "evmdo_test_support.scheduling"]
     started = time.perf_counter()
     done = subprocess.run([str(python), "-m", "pytest", "-q", "-x", *parallel], cwd=tree, capture_output=True, text=True)
     elapsed = time.perf_counter() - started

@@ -14,5 +14,7 @@ for plugin in aero accumulator geartrain lapsim cooling; do
 done
 .venv/bin/evmdo plugins
 # One pytest worker per core, whole files per worker: the module-scoped fixtures (recorded studies)
-# then run once. `bash scripts/test.sh -n 0` runs in one process.
-exec .venv/bin/python -m pytest -q -n auto --dist loadfile "$@"
+# then run once, the longest files first (evmdo_test_support.scheduling: a plugin of this tree's tests,
+# so it is named here, not in pyproject.toml, which a plugin's tests run alone also read).
+# `bash scripts/test.sh -n 0` runs in one process.
+exec .venv/bin/python -m pytest -q -n auto --dist loadfile -p evmdo_test_support.scheduling "$@"

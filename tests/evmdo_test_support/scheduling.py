@@ -1,4 +1,4 @@
-"""A pytest plugin (``-p evmdo_test_support.scheduling`` in pyproject.toml): the longest test files first.
+"""A pytest plugin (``-p evmdo_test_support.scheduling`` in scripts/test.sh): the longest test files first.
 
 ``bash scripts/test.sh`` hands whole files to two xdist workers (``--dist loadfile``: a file's
 module-scoped fixtures, e.g. a recorded study, then run once). xdist's default queue puts the files
