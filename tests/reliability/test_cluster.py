@@ -42,10 +42,24 @@ def _cluster(port: int, env: dict) -> list[subprocess.Popen]:
     return [scheduler, worker]
 
 
+def wait_listening(port: int, process: subprocess.Popen, timeout: float = 60.0) -> None:
+    """Until the scheduler accepts connections: its start (a Python process importing distributed) can take
+    longer than the study's scheduler timeout on a loaded machine, and the test is about losing it, not finding it."""
+    deadline = time.time() + timeout
+    while time.time() < deadline and process.poll() is None:
+        try:
+            socket.create_connection(("127.0.0.1", port), timeout=1.0).close()
+            return
+        except OSError:
+            time.sleep(0.1)
+    raise AssertionError(f"the Dask scheduler on port {port} did not start within {timeout:g} s (exit code {process.poll()})")
+
+
 def test_a_lost_scheduler_stops_the_study_resumably(study_dir, toy_main):
     port, env = free_port(), {**ENV, "EVMDO_TOY_SLEEP_S": "0.05"}
     cluster = _cluster(port, env)
     try:
+        wait_listening(port, cluster[0])
         run_dir = study_dir / "runs" / "toy_study" / "latest"
         study = start_cli("study", "toy_study.yaml", "--no-progress", "--json", "--scheduler", f"tcp://127.0.0.1:{port}",
                           "--set", "scheduler_timeout_s=3", cwd=study_dir, env=env, stdout=-1)
