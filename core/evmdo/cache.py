@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from collections import OrderedDict
-from collections.abc import Hashable
-from typing import Generic, TypeVar
+from collections.abc import Hashable, Iterable
+from typing import Any, Generic, TypeVar
 
 Value = TypeVar("Value")
 
@@ -32,3 +32,8 @@ class BoundedCache(Generic[Value]):
 
     def __len__(self) -> int:
         return len(self._entries)
+
+
+def typed_items_key(items: Iterable[tuple[str, Any]]) -> tuple:
+    """A cache key of (name, value) items that keeps 1, 1.0 and True apart (equal, but not the same input)."""
+    return tuple([(name, type(value), value) for name, value in items])

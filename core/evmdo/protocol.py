@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any, Generic, TypeVar, cast
 
 from pydantic import BaseModel
 
-from .cache import BoundedCache
+from .cache import BoundedCache, typed_items_key
 from .contracts import DesignValue, Evaluation, Response, Targets
 from .errors import InputError
 from .io import parse_model
@@ -85,17 +85,17 @@ def parse_options(subsystem: Subsystem, raw: Mapping[str, Any] | BaseModel | Non
     options = dict(raw or {})
     if not model.model_config.get("frozen"):  # a mutable options model: every call gets its own
         return parse_model(model, options, spec.name, "options")
-    try:  # the items as given (a reordered mapping is a miss, not a wrong hit); types kept apart: 1, 1.0, True
-        key = (model, tuple([(name, value.__class__, value) for name, value in options.items()]))
-        cache = subsystem.__dict__.setdefault("_evmdo_options", {})
+    key = (model, typed_items_key(options.items()))  # as given: a reordered mapping is a miss, not a wrong hit
+    cache = subsystem.__dict__.get("_evmdo_options")
+    if cache is None:
+        cache = subsystem.__dict__["_evmdo_options"] = BoundedCache(OPTIONS_CACHE_SIZE)
+    try:
         parsed = cache.get(key)
     except TypeError:  # a nested (unhashable) value: validated every call
         return parse_model(model, options, spec.name, "options")
     if parsed is None:
         parsed = parse_model(model, options, spec.name, "options")
-        if len(cache) >= OPTIONS_CACHE_SIZE:
-            cache.clear()
-        cache[key] = parsed
+        cache.put(key, parsed)
     return parsed
 
 

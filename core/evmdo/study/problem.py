@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from ..atc import COUPLED_PREFIX, NestedATC, SubsystemLink
-from ..cache import BoundedCache
+from ..cache import BoundedCache, typed_items_key
 from ..contracts import (
     CompetitionResult,
     DesignValue,
@@ -81,7 +81,7 @@ class VehicleAnalysis:
 
 def _contribution_key(role: str, design: Mapping[str, DesignValue]) -> Hashable:
     """A design's cache key: its (name, type, value) items, so 1, 1.0 and True stay apart as they do in JSON."""
-    key = role, tuple(sorted((name, type(value).__name__, value) for name, value in design.items()))
+    key = role, typed_items_key(sorted(design.items(), key=lambda item: item[0]))
     try:
         hash(key)
         return key
