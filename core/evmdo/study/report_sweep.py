@@ -40,15 +40,15 @@ def _member_reports(jobs: list[tuple[Path, Path | None]], manager: EvmdoPluginMa
 
     A member whose report fails in its process is written again here, so its error surfaces as it would
     without the processes."""
-    processes = min(len(jobs), os.cpu_count() or 1)
-    if processes < 2:
-        for member_dir, member_out in jobs:
-            write_run_report(member_dir, manager, member_out, formats)
-        return
-    pyplot()  # imported once, before the fork
-
     def report(job: tuple[Path, Path | None]) -> Path:
         return write_run_report(job[0], manager, job[1], formats)
+
+    processes = min(len(jobs), os.cpu_count() or 1)
+    if processes < 2:
+        for job in jobs:
+            report(job)
+        return
+    pyplot()  # imported once, before the fork
     pool = IsolatedPool(report, processes, max_chunk=1)
     try:
         written = pool.map(jobs)
