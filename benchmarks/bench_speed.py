@@ -253,7 +253,7 @@ def main() -> None:
     old_study = str(old_tree / "examples/studies/all_events_battery2.yaml")
     print(f"reference {args.reference} ({old_python}); medians of {args.repeats} alternating runs; CPU = process time; "
           f"load at start {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    print("| path | v0.1.0 | now | ratio | goal | met |\n|---|---|---|---|---|---|")
+    print(f"| path | {args.reference} | now | ratio | goal | met |\n|---|---|---|---|---|---|")  # the column names the reference
     if "lapsim" in rows:
         now, then = [], []
         for _ in range(args.repeats):
@@ -264,7 +264,7 @@ def main() -> None:
         cold = tempfile.mkdtemp(prefix="numba-cold-")
         compile_run = probe(new_python, LAPSIM_PROBE, "1", env={**os.environ, "NUMBA_CACHE_DIR": cold})
         print(f"kernel first call in a fresh process: {statistics.median(r['first_s'] for r in now):.2f} s with the cache warm, "
-              f"{compile_run['first_s']:.1f} s compiling (cache cold); v0.1.0 first call "
+              f"{compile_run['first_s']:.1f} s compiling (cache cold); {args.reference} first call "
               f"{statistics.median(r['first_s'] for r in then):.2f} s")
     if "evaluation" in rows:
         now, then = [], []

@@ -1,4 +1,5 @@
-"""Child processes that never outlive their parent, and the words for how a process ended.
+"""Child processes that never outlive their parent, the words for how a process ended, and
+long-lived heaps kept out of full garbage collections (:func:`freeze_heap`).
 
 evmdo forks helpers (the NOMAD child of every optimisation, the workers that evaluate designs).
 A ``kill -9`` of the parent cannot run any clean-up, so each helper asks the kernel to kill it
@@ -11,6 +12,7 @@ from __future__ import annotations
 
 import ctypes
 import faulthandler
+import gc
 import os
 import signal
 import sys
@@ -111,3 +113,42 @@ def describe_exception(error: BaseException) -> str:
     where = f" at {'/'.join(frames[-1].filename.split(os.sep)[-2:])}:{frames[-1].lineno}" if frames else ""
     message = " ".join(str(error).split())
     return f"{type(error).__name__}: {message}{where}" if message else f"{type(error).__name__}{where}"
+
+
+# Keeping Python's full garbage collections off a study's long-lived objects (gc.freeze).
+#
+# A study's processes hold large heaps that live as long as the process does: plugins, the
+# compiled kernel's types, pydantic schemas, the subsystems' warmed-up tables and caches. A full
+# (generation-2) collection visits every one of them; with the main job's heap that is about
+# 130 ms, every ~500 evaluations, in each worker and in the main process (measured in the issue-13
+# rounds), and in NOMAD's child, which inherits the whole main process by fork. None of these
+# objects becomes garbage before the process ends, so each process freezes them: moved to the
+# collector's permanent generation (an O(1) list splice), they are no longer scanned. Collections
+# go on as before for everything made later, so garbage made by the evaluations is still freed.
+#
+# FreezeSchedule freezes again after the 1st, 2nd, 4th, 8th, ... item a process handles:
+# what the first items build (caches, the gear trains' warm-up tables, the recorder's and NOMAD's
+# growing state) joins the frozen heap, at a cost that grows with the logarithm of the items. A
+# young collection (generations 0 and 1) runs first, so the garbage of the item that just finished
+# is freed rather than frozen; a cycle that had already reached generation 2 before a freeze is
+# kept until the process ends (a bounded leak: at most the handful of freezes' worth).
+
+
+def freeze_heap() -> None:
+    """Free the young generations' garbage, then exempt every object alive now from later collections."""
+    gc.collect(1)
+    gc.freeze()
+
+
+class FreezeSchedule:
+    """Call :meth:`item_done` after each item; it freezes the heap after items 1, 2, 4, 8, ..."""
+
+    def __init__(self) -> None:
+        self.items = 0
+        self.freezes = 0
+
+    def item_done(self) -> None:
+        self.items += 1
+        if self.items & (self.items - 1) == 0:  # a power of two
+            freeze_heap()
+            self.freezes += 1

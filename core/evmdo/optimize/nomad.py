@@ -25,14 +25,16 @@ and refuses ``MEGA_SEARCH_POLL``; its non-dominated points are ``NomadResult.fro
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import math
 import multiprocessing
 import os
 import traceback
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
-from ..lifeline import die_with_parent, exit_reason, name_process, quiet_child
+from ..lifeline import die_with_parent, exit_reason, freeze_heap, name_process, quiet_child
 
 Blackbox = Callable[[list[float]], "tuple[float | Sequence[float], Sequence[float]] | None"]
 """Maps a point to (objective or objectives, constraints in c <= 0 form); None marks a failed evaluation."""
@@ -164,6 +166,7 @@ def _child(connection, parent_pid, x0, lower, upper, parameters, blocks) -> None
     die_with_parent(parent_pid)
     name_process("evmdo-nomad")
     quiet_child(stdout_to_stderr=False)  # NOMAD's own messages would break the parent's --json
+    freeze_heap()  # the parent's whole heap, copied by the fork: a full collection here would scan it all
 
     def evaluate(points):
         connection.send(("evaluate", points))
@@ -178,6 +181,23 @@ def _child(connection, parent_pid, x0, lower, upper, parameters, blocks) -> None
             pass
     finally:
         connection.close()
+
+
+_WHILE_SEARCHING: contextvars.ContextVar[Callable[[], None] | None] = contextvars.ContextVar("while_searching",
+                                                                                           default=None)
+
+
+@contextlib.contextmanager
+def while_nomad_searches(work: Callable[[], None]) -> Iterator[None]:
+    """Run ``work`` in this process each time the (isolated) NOMAD run started inside the block has its
+    answers and searches for the next points: the caller's bookkeeping (a study records its
+    evaluations) then overlaps NOMAD's own time instead of adding to it or taking a core from the
+    workers. Only the outermost run calls it: a NOMAD run inside the blackbox does not."""
+    token = _WHILE_SEARCHING.set(work)
+    try:
+        yield
+    finally:
+        _WHILE_SEARCHING.reset(token)
 
 
 class OptimizerDied(RuntimeError):
@@ -195,6 +215,8 @@ def _isolated(evaluator: _Evaluator, x0, lower, upper, parameters, blocks) -> di
     process.start()
     child.close()
     finished = False
+    searching = _WHILE_SEARCHING.get()
+    token = _WHILE_SEARCHING.set(None)  # a run inside the blackbox is not the one the work waits on
     try:
         while True:
             try:
@@ -204,12 +226,15 @@ def _isolated(evaluator: _Evaluator, x0, lower, upper, parameters, blocks) -> di
                 raise OptimizerDied(f"NOMAD's process died ({exit_reason(process.exitcode)})") from None
             if kind == "evaluate":
                 parent.send(evaluator(payload))
+                if searching is not None:  # NOMAD searches for the next block now
+                    searching()
             elif kind == "done":
                 finished = True
                 return payload
             else:
                 raise RuntimeError(f"NOMAD failed: {payload}")
     finally:
+        _WHILE_SEARCHING.reset(token)
         parent.close()
         if finished:
             process.join(timeout=10)

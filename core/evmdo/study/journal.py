@@ -6,14 +6,31 @@ the run, the probed start point from memory, and a point that was in flight when
 died as failed; it marks the others in flight (the block in one write) and evaluates them through the executor,
 recording each as soon as it finishes, so a kill or Ctrl-C in the middle of a block loses
 only what was still running.
+
+With worker processes, a block's evaluations are written once the block is answered, while
+NOMAD searches for the next one (:func:`evmdo.optimize.nomad.while_nomad_searches`,
+:meth:`RunJournal.flush`): on two cores the main process's 0.3-0.5 ms per row then takes no core
+from the workers, and the block's last row no longer delays NOMAD. Each row is still written,
+and durable, before the next block is evaluated, and whatever stops the run (Ctrl-C, an error,
+a lost cluster) writes what finished first; only a kill -9 of the main process within those few
+milliseconds loses finished evaluations, which stay in flight and are evaluated again on
+resume. Evaluations in the main process (``write_at_once``, a sweep's member, where a crashing
+model ends the process) are written as each finishes.
+
+It keeps the best feasible evaluation of this session in memory (:meth:`RunJournal.evaluation`),
+so the study's final best is the recorded evaluation itself, not the point evaluated once more;
+and it keeps the main process's growing heap out of full garbage collections while the run
+lasts (:class:`evmdo.lifeline.FreezeSchedule`, undone by :meth:`RunJournal.close`).
 """
 
 from __future__ import annotations
 
+import gc
 import math
 from collections.abc import Sequence
 
 from ..atc import SystemEvaluation
+from ..lifeline import FreezeSchedule
 from .parallel import Failure
 from .recorder import POISON_RUNS, Recorder, point_key
 
@@ -25,7 +42,8 @@ def failed_evaluation(coordinator, point: Sequence[float], reason: str) -> Syste
 class RunJournal:
     """Replays, probes, in-flight marks and immediate recording for one run."""
 
-    def __init__(self, coordinator, executor, recorder: Recorder, probes: dict[str, SystemEvaluation], progress):
+    def __init__(self, coordinator, executor, recorder: Recorder, probes: dict[str, SystemEvaluation], progress,
+                 write_at_once: bool = False):
         self.coordinator, self.executor, self.recorder = coordinator, executor, recorder
         self.probes = probes
         self.bar, self.task = progress
@@ -34,17 +52,45 @@ class RunJournal:
         self._recorded = recorder.recorded()
         self._inflight = recorder.inflight()  # what earlier runs had in flight; this run marks a block at once
         self._pending: list[list[float]] = []  # the block's new points, in the order the search will evaluate them
+        self._best: tuple[str, SystemEvaluation] | None = None  # point key and evaluation of the best feasible one
+        self._heap = FreezeSchedule()
+        self._unwritten: list[tuple[list[float], SystemEvaluation]] = []  # finished, not yet written (see flush)
+        self.write_at_once = write_at_once  # evaluations in this process (a sweep's member): each row as it finishes
 
     def _finish(self, point: Sequence[float], evaluation: SystemEvaluation) -> None:
+        """What the search learns now; the row is written by :meth:`flush`."""
         key = point_key(list(point))
-        self.recorder.record(list(point), evaluation, self.coordinator.constraint_names)
+        self._unwritten.append((list(point), evaluation))
         result = self.coordinator.blackbox_result(evaluation)
         self._recorded[key] = (None, [], "") if result is None else (result[0], result[1], None)
         if result is not None and all(c <= 0 for c in result[1]) and isinstance(result[0], float):
             self.best_score = max(self.best_score, -result[0])
-        self.bar.update(self.task, advance=1, best=f"{self.best_score:.2f}" if self.best_score > -math.inf else "-")
+        # the recorder's best (feasible, no error, least objective, the earliest of equals), kept in memory
+        if evaluation.feasible and (self._best is None or evaluation.objective < self._best[1].objective):
+            self._best = key, evaluation
+        if self.write_at_once:
+            self.flush()
+
+    def flush(self) -> None:
+        """Write the evaluations that finished since the last flush, in the order they finished."""
+        while self._unwritten:
+            point, evaluation = self._unwritten[0]
+            self.recorder.record(point, evaluation, self.coordinator.constraint_names)
+            del self._unwritten[0]  # only once written: a failed write stops the run with it still pending
+            self.bar.update(self.task, advance=1, best=f"{self.best_score:.2f}" if self.best_score > -math.inf else "-")
+            self._heap.item_done()
+
+    def evaluation(self, point: str) -> SystemEvaluation | None:
+        """This session's evaluation of the recorded point ``point`` (a row's ``point``), if it is the best one kept."""
+        return self._best[1] if self._best is not None and self._best[0] == point else None
+
+    def close(self) -> None:
+        """The run is over: the frozen heap goes back to the collector (this process may go on, e.g. a test's)."""
+        if self._heap.freezes:
+            gc.unfreeze()
 
     def lookup(self, point: Sequence[float]):
+        self.flush()  # a search run without while_nomad_searches (nothing is unwritten when it asks otherwise)
         key = point_key(list(point))
         if key in self._recorded:
             self.replayed += 1

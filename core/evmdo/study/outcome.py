@@ -81,9 +81,15 @@ def coupling_start(config: StudyConfig, baseline_result) -> dict[str, float]:
     return start
 
 
-def final_best(config: StudyConfig, coordinator, row: dict[str, Any], manager: EvmdoPluginManager) -> dict[str, Any]:
-    """A recorded point re-simulated on all five events, with its subsystem designs, for the report."""
-    evaluation = coordinator.evaluate(row["x"])
+def final_best(config: StudyConfig, coordinator, row: dict[str, Any], manager: EvmdoPluginManager,
+               evaluation=None) -> dict[str, Any]:
+    """A recorded point on all five events, with its subsystem designs, for the report.
+
+    ``evaluation`` is the point's evaluation when the caller still has it (the study that just
+    recorded it): it is used as it is. Without it (a resumed run's earlier session, a report of a
+    run that did not finish) the point is evaluated again, which gives the same evaluation."""
+    if evaluation is None:
+        evaluation = coordinator.evaluate(row["x"])
     result = evaluation.details
     if set(config.events) != set(EVENTS) or not isinstance(result, CompetitionResult):  # the study skipped events
         result = coordinator.analysis.resimulate(evaluation)

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from multiprocessing.connection import wait
 from typing import Any
 
-from ..lifeline import describe_exception, die_with_parent, exit_reason, name_process, quiet_child, stopping
+from ..lifeline import FreezeSchedule, describe_exception, die_with_parent, exit_reason, freeze_heap, name_process, quiet_child, stopping
 
 OnDone = Callable[[int, Any], None]
 """Called with (item index, result or Failure) as each item finishes, in completion order."""
@@ -47,6 +47,7 @@ def _worker(connection, parent_pid: int, function: Callable, inherited: list) ->
     from threadpoolctl import threadpool_limits
 
     threadpool_limits(limits=1)
+    freeze_heap()  # what the fork copied lives as long as the worker: full collections need not scan it
     try:
         _serve(connection, function)
     except KeyboardInterrupt:  # SIGTERM between items
@@ -60,6 +61,7 @@ NOT_STARTED = None
 
 def _serve(connection, function: Callable) -> None:
     stop = False
+    heap = FreezeSchedule()  # what the first items build (caches, warm-up tables) is frozen too
     while not stop:
         try:
             message = connection.recv()
@@ -84,6 +86,7 @@ def _serve(connection, function: Callable) -> None:
                 return
             except Exception as error:  # e.g. a result that does not pickle
                 connection.send((index, False, f"result could not be returned: {describe_exception(error)}"))
+            heap.item_done()  # after the reply: the parent does not wait for it
         stop = stop or stopping()
 
 

@@ -17,6 +17,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+from pydantic_core import to_json
+
 from ..atc import SystemEvaluation
 from ..errors import InputError, RunError
 from ..runs.schema import migrate, migrated_copy
@@ -47,6 +49,16 @@ POISON_RUNS = 2  # runs that died with a point in flight before it is given up
 
 def point_key(point: list[float]) -> str:
     return json.dumps([float(v) for v in point])
+
+
+def row_json(value: Any) -> str:
+    """``value`` (dicts, lists, numbers, strings: a model's ``model_dump``) as the JSON text of a row's column.
+
+    pydantic-core's encoder, not ``json.dumps``: the same value read back (``json.loads``),
+    infinities and NaN included, at a sixth to an eighth of the encoding cost (0.012 against
+    0.072 ms for a study's responses); the text is compact and not ASCII-escaped.
+    """
+    return to_json(value, inf_nan_mode="constants").decode()
 
 
 def _unreadable(path: Path, error: Exception | str) -> RunError:
@@ -144,16 +156,15 @@ class Recorder:
 
     def record(self, point: list[float], evaluation: SystemEvaluation, constraint_names: list[str]) -> None:
         details = evaluation.details
-        events = details.model_dump(exclude={"traces", "energy_per_lap_Wh"}) if details is not None else None
         feasible = evaluation.feasible
         key = point_key(point)
         self._write(
             "INSERT OR IGNORE INTO evaluations (point, x, targets, responses, events, objective, constraints, feasible,"
             " score, wall_s, error, created, objectives) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
             (key, json.dumps(evaluation.x, default=str),
-             json.dumps({k: t.model_dump(mode="json") for k, t in evaluation.targets.items()}),
-             json.dumps({k: r.model_dump(mode="json") for k, r in evaluation.responses.items()}),
-             json.dumps(events) if events is not None else None,
+             row_json({k: t.model_dump(mode="json") for k, t in evaluation.targets.items()}),
+             row_json({k: r.model_dump(mode="json") for k, r in evaluation.responses.items()}),
+             row_json(details.model_dump(exclude={"traces", "energy_per_lap_Wh"})) if details is not None else None,
              None if evaluation.error else evaluation.objective,
              json.dumps([evaluation.constraints.get(n, 0.0) for n in constraint_names]),
              int(feasible), None if evaluation.error else -evaluation.objective,

@@ -18,7 +18,7 @@ from ..cli.util import plugin_call
 from ..competition import competition_record
 from ..contracts import CompetitionResult
 from ..errors import InputError, Interrupted, RunError
-from ..optimize.nomad import OptimizerDied
+from ..optimize.nomad import OptimizerDied, while_nomad_searches
 from ..plugins import EvmdoPluginManager
 from ..runs.capture import Session, collect
 from ..runs.layout import remove_run
@@ -126,7 +126,8 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
                                                     plugin_versions=plugin_versions(config, manager),
                                                     started_utc=session.started_utc))
         session.begin(recorder)
-        journal = RunJournal(coordinator, executor, recorder, probes, _progress(progress, config.budget, config.name))
+        journal = RunJournal(coordinator, executor, recorder, probes, _progress(progress, config.budget, config.name),
+                             write_at_once=isinstance(executor, InlineExecutor))
         return _optimize(config, coordinator, journal, manager, baseline, session)
     finally:
         executor.close()
@@ -139,22 +140,27 @@ def _optimize(config: StudyConfig, coordinator, journal: RunJournal, manager, ba
     stopped: BaseException | None = None
     previous_handler = signal.getsignal(signal.SIGINT)
     try:
-        with journal.bar:
+        with journal.bar, while_nomad_searches(journal.flush):  # a block's rows are written while NOMAD searches
             nomad = coordinator.optimize(start_point(config), budget=config.budget, seed=config.seed,
                                          evaluate_batch=journal.evaluate, block_size=config.block_size, journal=journal,
                                          extra_parameters=_search_parameters(config))
+            journal.flush()
     except KeyboardInterrupt:
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the clean-up short
         stopped = Interrupted("interrupted; resume with --resume")
     except OptimizerDied as error:
+        journal.flush()  # before counting what is recorded
         stopped = RunError(f"{error}; the {recorder.counts()[0]} finished evaluations are recorded "
                            "(evmdo report shows them)")
     except BaseException as error:  # a lost cluster, an unwritable record, a bug: stop, keep what finished
         stopped = error
+    finally:
+        journal.close()
     wall = session.wall_s()
     study_wall = session.earlier_wall_s(recorder) + wall  # a resumed study's time is every session's, not the last one's
     if stopped is not None:
         try:
+            journal.flush()  # what finished is recorded
             recorder.clear_inflight()  # what was running did not kill the run
             recorder.set_meta("finished", {"wall_s": study_wall, "session_wall_s": wall, "stop_reason": f"stopped: {stopped}",
                                            "replayed": journal.replayed, "complete": False})
@@ -172,7 +178,7 @@ def _optimize(config: StudyConfig, coordinator, journal: RunJournal, manager, ba
         row = None if pareto["knee"] is None else by_id[pareto["front"][pareto["knee"]]["evaluation_id"]]
     else:
         row = recorder.best()
-    best = None if row is None else final_best(config, coordinator, row, manager)
+    best = None if row is None else final_best(config, coordinator, row, manager, journal.evaluation(row["point"]))
     recorder.set_meta("best", best)
     total, failed = recorder.counts()
     recorder.set_meta("finished", {"wall_s": study_wall, "session_wall_s": wall, "stop_reason": nomad.stop_reason,
