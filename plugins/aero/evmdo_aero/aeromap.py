@@ -29,6 +29,26 @@ def map_axes(settings: AeroSettings) -> tuple[np.ndarray, np.ndarray, np.ndarray
     return grid.speed_mps.values(), grid.ride_height_front_mm.values(), grid.ride_height_rear_mm.values()
 
 
+_AXES: dict[int, tuple[AeroSettings, tuple[np.ndarray, np.ndarray, np.ndarray]]] = {}
+
+
+def _kept_axes(settings: AeroSettings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`map_axes` of ``settings``, read-only, computed once per settings object (every map of a study has them).
+
+    Kept by identity, the settings held so that the id stays theirs: settings are read once from
+    their file (``load_settings``) and not changed afterwards.
+    """
+    kept = _AXES.get(id(settings))
+    if kept is None or kept[0] is not settings:
+        if len(_AXES) >= 8:
+            _AXES.clear()
+        axes = map_axes(settings)
+        for axis in axes:
+            axis.setflags(write=False)
+        kept = _AXES[id(settings)] = (settings, axes)
+    return kept[1]
+
+
 class SurrogateNodes:
     """The surrogate's grids of one design as an :class:`evmdo.contracts.NodeSource` (nodes on demand, or in full)."""
 
@@ -52,7 +72,7 @@ def build_aero_map(surrogate: AeroSurrogate, design: Mapping[str, float], settin
     A lazy map materialises to the same grids as an eager one (the same predictions).
     """
     settings = settings or load_settings()
-    speed, front, rear = map_axes(settings)
+    speed, front, rear = _kept_axes(settings)
     angles = [float(design[name]) for name in ELEMENTS]
     source = f"evmdo-aero {surrogate.source}; design {dict(zip(ELEMENTS, angles))}"
     scalars = dict(air_density_kgpm3=settings.air_density_kgpm3, static_ride_height_front_mm=settings.static_ride_height_front_mm,

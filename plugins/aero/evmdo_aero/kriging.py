@@ -261,7 +261,7 @@ class GridNodes:
         return predictor.y_mean + predictor.y_std * (trend + correlated)
 
 
-_STACKED: dict[tuple[int, ...], tuple[list[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray]]] = {}
+_STACKED: dict[tuple[int, ...], tuple[list[np.ndarray], tuple[np.ndarray, ...], np.ndarray, np.ndarray, np.ndarray]] = {}
 
 
 class StackedGrids:
@@ -275,21 +275,22 @@ class StackedGrids:
         self.grids = grids
         self.shape = grids[0].shape
         self._compiled: tuple | None = None
-        trends = [grid.constant_trend() for grid in grids]
-        if all(len(g.factors) == 3 and g.shape == self.shape for g in grids) and all(t is not None for t in trends):
+        if all(len(g.factors) == 3 and g.shape == self.shape and g.predictor.poly == "constant" for g in grids):
             blocks = grids[0]._blocks()
             if blocks is not None:
                 key = tuple(id(factor) for grid in grids for factor in grid.factors)  # the predictors' kept axis factors
                 if key not in _STACKED:
                     if len(_STACKED) >= AXIS_FACTOR_GRIDS:
                         _STACKED.clear()
-                    factors = [factor for grid in grids for factor in grid.factors]  # held: their ids stay theirs
-                    first, second, last = (np.stack([grid.factors[k] for grid in grids]) for k in range(3))
-                    _STACKED[key] = (factors, (first, second, last))
-                self._compiled = (np.stack([grid.weight for grid in grids]), _STACKED[key][1], blocks,
-                                  np.array([grid.predictor.y_mean for grid in grids])[:, None],
-                                  np.array([grid.predictor.y_std for grid in grids])[:, None],
-                                  np.array(trends, dtype=float)[:, None])
+                    # everything but the weights depends on the predictors and the grid only: once per process,
+                    # the constant trends included (a constant trend does not depend on the design)
+                    _STACKED[key] = ([factor for grid in grids for factor in grid.factors],  # held: their ids stay theirs
+                                     tuple(np.stack([grid.factors[k] for grid in grids]) for k in range(3)),
+                                     np.array([grid.predictor.y_mean for grid in grids])[:, None],
+                                     np.array([grid.predictor.y_std for grid in grids])[:, None],
+                                     np.array([grid.constant_trend() for grid in grids], dtype=float)[:, None])
+                _, factors, y_mean, y_std, trend = _STACKED[key]
+                self._compiled = (np.stack([grid.weight for grid in grids]), factors, blocks, y_mean, y_std, trend)
 
     def at(self, indices: tuple[np.ndarray, ...]) -> np.ndarray:
         """The grids at the nodes ``indices`` (one index array per axis): one row per grid."""

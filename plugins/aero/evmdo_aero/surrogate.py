@@ -31,6 +31,7 @@ from evmdo.errors import InputError, PluginError
 
 from .doe import INPUTS, OUTPUTS, read_doe
 from .kriging import KERNELS, TRENDS, GridNodes, KrigingPredictor, condition_kriging
+from .stacked import StackedKriging
 
 FORMAT = "evmdo-aero-surrogate/1"
 PACKAGED_JSON = Path(__file__).parent / "data" / "surrogate.json"
@@ -72,6 +73,14 @@ class AeroSurrogate:
         self.document = document
         self.training_csv = training_csv
         self.smt_models = smt_models or {}
+        self._stacked: StackedKriging | None | bool = False  # False: not tried yet
+
+    @property
+    def stacked(self) -> StackedKriging | None:
+        """The outputs' predictors evaluated together (None when they share no training inputs and kernel)."""
+        if self._stacked is False:
+            self._stacked = StackedKriging.of(list(self.predictors.values()))
+        return self._stacked  # type: ignore[return-value]
 
     @classmethod
     def load(cls, path: str | Path | None = None, *, with_smt: bool = False) -> AeroSurrogate:
@@ -90,17 +99,25 @@ class AeroSurrogate:
     def predict(self, points: np.ndarray) -> dict[str, np.ndarray]:
         """Outputs at ``points`` (n x 6, columns as :data:`evmdo_aero.doe.INPUTS`)."""
         points = np.atleast_2d(np.asarray(points, float))
+        together = self.stacked.predict(points) if self.stacked is not None else None
+        if together is not None:
+            return dict(zip(self.predictors, together))
         return {name: predictor.predict(points) for name, predictor in self.predictors.items()}
 
     def predict_grid(self, angles_deg, speed_mps, ride_height_front_mm, ride_height_rear_mm) -> dict[str, np.ndarray]:
         """Outputs of one design over the speed x front x rear ride-height tensor grid."""
         axes = [np.asarray(speed_mps, float), np.asarray(ride_height_front_mm, float), np.asarray(ride_height_rear_mm, float)]
-        return {name: p.predict_grid(np.asarray(angles_deg, float), axes) for name, p in self.predictors.items()}
+        return {name: nodes.grid() for name, nodes in self.grid_nodes(angles_deg, *axes).items()}
 
     def grid_nodes(self, angles_deg, speed_mps, ride_height_front_mm, ride_height_rear_mm) -> dict[str, GridNodes]:
         """The grids of :meth:`predict_grid`, per output, to evaluate at chosen nodes or in full."""
         axes = [np.asarray(speed_mps, float), np.asarray(ride_height_front_mm, float), np.asarray(ride_height_rear_mm, float)]
-        return {name: p.grid_nodes(np.asarray(angles_deg, float), axes) for name, p in self.predictors.items()}
+        stacked = self.stacked
+        if stacked is None:
+            return {name: p.grid_nodes(np.asarray(angles_deg, float), axes) for name, p in self.predictors.items()}
+        fixed_normalised, weights = stacked.fixed_weights(np.asarray(angles_deg, float))
+        return {name: GridNodes(p, fixed_normalised, weights[output], *p._axis_factors(len(fixed_normalised), axes))
+                for output, (name, p) in enumerate(self.predictors.items())}
 
 
 def surrogate_path(path: str | Path | None = None) -> Path:
