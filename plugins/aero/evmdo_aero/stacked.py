@@ -8,6 +8,10 @@ fifty numpy operations on 600-element rows, dominated by each operation's call o
 The numbers are the per-output code's bit for bit: every element sees the same operations in
 the same order (the elementwise ufuncs round each element alone), and the sums over training
 points stay one matrix product per output and row block, as before. The tests hold the two equal.
+
+With numba the elementwise steps before and after each exponential are compiled loops (the same
+operations per element, in the same order, without fast-math); the exponentials stay numpy's, so
+that they round as before.
 """
 
 from __future__ import annotations
@@ -18,6 +22,52 @@ from dataclasses import dataclass
 import numpy as np
 
 from .kriging import PREDICTION_BLOCK_ROWS, SQRT5, KrigingPredictor, correlation_factor
+
+try:
+    import numba
+except ImportError:  # the same numbers from numpy's array operations
+    numba = None  # type: ignore[assignment]
+
+FIVE_THIRDS = 5.0 / 3.0
+MINUS_SQRT5 = -SQRT5
+
+if numba is not None:
+    @numba.njit(cache=True)
+    def _matern52_parts(points, train_scaled, exponent, product):  # pragma: no cover - compiled
+        """Per output, point and training point: -sqrt5 sum_k s_k and prod_k (1 + s_k (sqrt5 + 5/3 s_k)), s_k = |p_k - t_k|."""
+        for output in range(points.shape[0]):
+            for i in range(points.shape[1]):
+                total, polynomials = exponent[output, i], product[output, i]
+                total[:] = 0.0
+                polynomials[:] = 1.0
+                for k in range(points.shape[2]):  # input by input, as matern52_correlation's array passes
+                    value, train = points[output, i, k], train_scaled[output, k]
+                    for j in range(train.size):
+                        scaled = abs(value - train[j])
+                        total[j] += scaled
+                        polynomials[j] *= (scaled * FIVE_THIRDS + SQRT5) * scaled + 1.0
+                for j in range(total.size):
+                    total[j] *= MINUS_SQRT5
+
+    @numba.njit(cache=True)
+    def _matern52_factor_parts(difference, theta, exponent, polynomial):  # pragma: no cover - compiled
+        """correlation_factor's matern52 polynomial and exponent per output, input and training point."""
+        for output in range(theta.shape[0]):
+            for k in range(theta.shape[1]):
+                for j in range(difference.shape[1]):
+                    scaled = theta[output, k] * abs(difference[k, j])
+                    polynomial[output, k, j] = 1.0 + SQRT5 * scaled + FIVE_THIRDS * (scaled * scaled)
+                    exponent[output, k, j] = MINUS_SQRT5 * scaled
+
+    @numba.njit(cache=True)
+    def _weighted(gamma, polynomial, exponential):  # pragma: no cover - compiled
+        """gamma times every fixed input's factor (polynomial x exponential), multiplied in input order."""
+        weights = gamma.copy()
+        for output in range(gamma.shape[0]):
+            for k in range(polynomial.shape[1]):
+                for j in range(gamma.shape[1]):
+                    weights[output, j] *= polynomial[output, k, j] * exponential[output, k, j]
+        return weights
 
 
 @dataclass(frozen=True)
@@ -34,6 +84,7 @@ class StackedKriging:
     theta: np.ndarray
     train_scaled: np.ndarray
     gamma: np.ndarray
+    compiled: bool = numba is not None  # the compiled elementwise loops (False: numpy's array operations)
 
     @classmethod
     def of(cls, predictors: Sequence[KrigingPredictor]) -> StackedKriging | None:
@@ -74,6 +125,10 @@ class StackedKriging:
         """:func:`evmdo_aero.kriging.matern52_correlation` of ``normalised`` for every output: outputs x n x nt."""
         points = normalised[None] * self.theta[:, None, :]  # each output's ``points * theta``
         shape = (len(self.predictors), len(normalised), self.train_scaled.shape[2])
+        if self.compiled:
+            exponent, product = np.empty(shape), np.empty(shape)
+            _matern52_parts(np.ascontiguousarray(points), self.train_scaled, exponent, product)
+            return product * np.exp(exponent, out=exponent)
         total, product = np.zeros(shape), np.ones(shape)
         scaled, polynomial = np.empty(shape), np.empty(shape)
         for k in range(normalised.shape[1]):
@@ -93,6 +148,12 @@ class StackedKriging:
         count = len(fixed)
         fixed_normalised = self.normalise(np.asarray(fixed, float), count)
         difference = fixed_normalised[:, None] - self.first.x_train_normalised[:, :count].T
+        if self.compiled and self.first.corr == "matern52":
+            theta = np.ascontiguousarray(self.theta[:, :count])
+            shape = (len(self.predictors), count, difference.shape[1])
+            exponent, polynomial = np.empty(shape), np.empty(shape)
+            _matern52_factor_parts(np.ascontiguousarray(difference), theta, exponent, polynomial)
+            return fixed_normalised, _weighted(self.gamma, polynomial, np.exp(exponent, out=exponent))
         factors = correlation_factor(difference[None], self.theta[:, :count, None], self.first.corr)
         weights = self.gamma.copy()
         for k in range(count):  # multiplied in input order, as each predictor's
