@@ -40,12 +40,20 @@ class CandidateTable:
     face_width_tolerance_in: float = 0.0  # allowance below FW >= 8/DP, part of the lower bounds
     ratio_order: np.ndarray = field(default_factory=lambda: np.empty(0, dtype=np.int64))  # rows by gear ratio
     sorted_ratio: np.ndarray = field(default_factory=lambda: np.empty(0))
+    # in ratio order: each row's position, and the mass bounds (a window's are then a slice, not a gather)
+    ratio_rank: np.ndarray = field(default_factory=lambda: np.empty(0, dtype=np.int64))
+    sorted_lightest_mass_kg: np.ndarray = field(default_factory=lambda: np.empty(0))
 
     def __post_init__(self) -> None:
         if self.ratio_order.size != self.gear_ratio.size:
             order = np.argsort(self.gear_ratio, kind="stable")
             object.__setattr__(self, "ratio_order", order)
             object.__setattr__(self, "sorted_ratio", self.gear_ratio[order])
+        if self.ratio_rank.size != self.gear_ratio.size:
+            rank = np.empty_like(self.ratio_order)
+            rank[self.ratio_order] = np.arange(self.ratio_order.size)
+            object.__setattr__(self, "ratio_rank", rank)
+            object.__setattr__(self, "sorted_lightest_mass_kg", self.lightest_mass_kg[self.ratio_order])
 
     def window_rows(self, target: float, slack: float) -> np.ndarray:
         """The rows with |GR - target| <= slack as the float arithmetic gives it, in ratio order (not row order).
@@ -53,10 +61,14 @@ class CandidateTable:
         GR - target rounds monotonically in GR, so these rows are one run of the ratio-sorted
         table: a search a hair wider, then the exact test on that run only.
         """
+        start, stop, inside = self.window_span(target, slack)
+        return self.ratio_order[start:stop][inside]
+
+    def window_span(self, target: float, slack: float) -> tuple[int, int, np.ndarray]:
+        """The run [start, stop) of the ratio order that holds :meth:`window_rows`, and which of its rows they are."""
         widen = 1e-9 * (abs(target) + slack + 1.0)
         start, stop = np.searchsorted(self.sorted_ratio, [target - slack - widen, target + slack + widen])
-        run = self.sorted_ratio[start:stop]
-        return self.ratio_order[start:stop][np.abs(run - target) <= slack]
+        return int(start), int(stop), np.abs(self.sorted_ratio[start:stop] - target) <= slack
 
     def __len__(self) -> int:
         return self.gear_ratio.size

@@ -11,6 +11,7 @@ discrete choices. Durable face widths are memoised per tooth set, so nearby targ
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -29,15 +30,28 @@ ROOT_LIMIT_PCT = DAMAGE_LIMIT_PCT * (1.0 - 1e-9)  # stay durable when the design
 
 @dataclass
 class FaceWidthMemo:
-    """Lightest durable face widths per candidate row and the mass there (NaN: not yet computed, inf: none within bounds)."""
+    """Lightest durable face widths per candidate row and the mass there (NaN: not yet computed, inf: none within bounds).
+
+    A memo made :meth:`for_table` also keeps the masses in the table's ratio order
+    (``sorted_mass_kg``, written with ``mass_kg``), so that a ratio window reads slices.
+    """
 
     fw1_in: np.ndarray
     fw2_in: np.ndarray
     mass_kg: np.ndarray
+    ratio_rank: np.ndarray | None = None
+    sorted_mass_kg: np.ndarray | None = None
 
     @classmethod
     def empty(cls, size: int) -> FaceWidthMemo:
         return cls(np.full(size, np.nan), np.full(size, np.nan), np.full(size, np.nan))
+
+    @classmethod
+    def for_table(cls, table: CandidateTable) -> FaceWidthMemo:
+        """An empty memo of ``table``'s rows that also keeps their masses in ratio order."""
+        memo = cls.empty(len(table))
+        memo.ratio_rank, memo.sorted_mass_kg = table.ratio_rank, np.full(len(table), np.nan)
+        return memo
 
 
 def _log_excess(load, context: DurabilityContext, log_face):
@@ -109,6 +123,8 @@ def fill_face_widths(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarra
     memo.fw1_in[todo], memo.fw2_in[todo] = widths[:todo.size], widths[todo.size:]
     per_fw = table.mass_per_fw_kg_per_in(todo)
     memo.mass_kg[todo] = per_fw[0] * memo.fw1_in[todo] + per_fw[1] * memo.fw2_in[todo]
+    if memo.sorted_mass_kg is not None and memo.ratio_rank is not None:
+        memo.sorted_mass_kg[memo.ratio_rank[todo]] = memo.mass_kg[todo]
 
 
 @dataclass
@@ -132,8 +148,29 @@ def branch_and_bound(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarra
     time, lightest bound first, until none is left; every other row is a masked look-up.
     """
     bound = table.lightest_mass_kg[rows] if penalty is None else table.lightest_mass_kg[rows] + penalty
+    return _search(table, memo, rows, bound, lambda: memo.mass_kg[rows], context, penalty)
+
+
+def window_search(table: CandidateTable, memo: FaceWidthMemo, target: float, slack: float,
+                  context: DurabilityContext) -> ExactResult:
+    """:func:`branch_and_bound` over ``table.window_rows(target, slack)``, the same result.
+
+    With a memo made :meth:`FaceWidthMemo.for_table`, the window's bounds and masses are slices of
+    the ratio order (the rows are one run of it), not gathers from rows spread over the table.
+    """
+    start, stop, inside = table.window_span(target, slack)
+    if memo.sorted_mass_kg is None or not inside.all():  # the run's ends outside the window: rare
+        return branch_and_bound(table, memo, table.ratio_order[start:stop][inside], context)
+    sorted_mass = memo.sorted_mass_kg
+    return _search(table, memo, table.ratio_order[start:stop], table.sorted_lightest_mass_kg[start:stop],
+                   lambda: sorted_mass[start:stop].copy(), context, None)  # a copy, as a gather gives
+
+
+def _search(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarray, bound: np.ndarray,
+            masses: Callable[[], np.ndarray], context: DurabilityContext, penalty: np.ndarray | None) -> ExactResult:
+    """The search of :func:`branch_and_bound`; ``masses()`` reads the memo's masses of ``rows``."""
     while True:
-        mass = memo.mass_kg[rows]  # NaN: not analysed yet, inf: not durable
+        mass = masses()  # NaN: not analysed yet, inf: not durable
         objective = mass if penalty is None else mass + penalty
         best = float(np.fmin.reduce(objective, initial=np.inf))  # fmin skips the NaN
         pending = np.flatnonzero(np.isnan(objective) & (bound <= best))

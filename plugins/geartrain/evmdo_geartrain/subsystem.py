@@ -15,7 +15,7 @@ from evmdo.subsystem import Subsystem
 
 from .candidates import CandidateTable, candidate_table
 from .durability import stage_loads
-from .exact import ExactResult, FaceWidthMemo, branch_and_bound
+from .exact import ExactResult, FaceWidthMemo, branch_and_bound, window_search
 from .margins import design_margins
 from .model import DurabilityContext, analyse, design_arrays, durability_context
 from .nomad_solver import nomad_optimize
@@ -33,7 +33,7 @@ WARM_AFTER_CALLS = 8  # windows with the same options and slack before the proce
 @lru_cache(maxsize=8)
 def _memo(options: GearTrainOptions) -> FaceWidthMemo:
     """Lightest durable face widths under ``options`` (every option but the ratio slack shapes them)."""
-    return FaceWidthMemo.empty(len(_table(options)))
+    return FaceWidthMemo.for_table(_table(options))
 
 
 def _table(options: GearTrainOptions) -> CandidateTable:
@@ -150,7 +150,7 @@ class GeartrainSubsystem(Subsystem):
     def _nested_exact(table: CandidateTable, memo: FaceWidthMemo, context: DurabilityContext, target: float,
                       slack: float) -> ExactResult:
         """Lightest durable design in the ratio window; else the least ratio violation that is durable."""
-        result = branch_and_bound(table, memo, table.window_rows(target, slack), context)
+        result = window_search(table, memo, target, slack, context)
         visited = result.visited
         if result.row is None:  # the whole table's violations, once: rare, and far from the window
             excess = np.maximum(np.abs(table.gear_ratio - target) - slack, 0.0)
