@@ -210,7 +210,9 @@ def tests_seconds(python: Path, tree: Path) -> float:
     if (tree / "tests" / "evmdo_test_support" / "scheduling.py").exists():  # the longest files first, as test.sh asks
         parallel += ["-p", "evmdo_test_support.scheduling"]
     started = time.perf_counter()
-    done = subprocess.run([str(python), "-m", "pytest", "-q", "-x", *parallel], cwd=tree, capture_output=True, text=True)
+    environment = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}  # bytecode kept, as test.sh keeps it
+    done = subprocess.run([str(python), "-m", "pytest", "-q", "-x", *parallel], cwd=tree, capture_output=True, text=True,
+                          env=environment)
     elapsed = time.perf_counter() - started
     if done.returncode:
         raise SystemExit(f"tests failed under {python}:\n{done.stdout[-2000:]}")

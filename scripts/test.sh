@@ -2,6 +2,12 @@
 # Install everything into .venv and run every test: the core's and all plugins'.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Compiled bytecode kept between the suite's processes (the xdist workers, and every CLI, Dask and
+# read-only-user process a test starts): with PYTHONDONTWRITEBYTECODE set, each of them compiled the
+# project again and redid the tests' assertion rewriting (collection alone 5.6-5.9 -> 2.9-3.2 s of CPU
+# per worker once the files exist: the first process to import a module writes them). The .pyc files
+# go to the git-ignored __pycache__ folders, where numba's cache already is.
+unset PYTHONDONTWRITEBYTECODE
 bash scripts/install.sh --tests
 # Plugins must import on their own before their tests run (a smoke test of each distribution, one
 # process each): the entry module, and what its hooks import and register when they are called.
