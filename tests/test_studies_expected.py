@@ -1,6 +1,9 @@
 """The chapter-5 studies with the real plugins, at small budgets: the qualitative outcomes of the thesis.
 
-Budgets here are small for CI; the full studies live in examples/studies/ (see RESULTS.md).
+Budgets here are small for CI; the full studies live in examples/studies/ (see RESULTS.md). The
+studies evaluate in this process (``in_process``, as a sweep's member does): the outcomes are the
+model's, the same records either way (tests/test_sweep_inline.py); real worker processes are the
+claim of tests/test_study_runner.py and tests/reliability/.
 """
 
 from pathlib import Path
@@ -9,7 +12,7 @@ import pytest
 
 from evmdo.plugins import EvmdoPluginManager
 from evmdo.study.config import load_study
-from evmdo.study.runner import run_study
+from evmdo.study.runner import run_single
 
 STUDIES = Path(__file__).resolve().parents[1] / "examples" / "studies"
 VEHICLE_PLUGINS = ["aero", "accumulator", "geartrain", "lapsim"]
@@ -27,7 +30,7 @@ def outcomes(manager, tmp_path_factory):
     def run(name: str, budget: int):
         if name not in cache:
             config, baseline = load_study(STUDIES / f"{name}.yaml", [f"budget={budget}", "workers=1"])
-            cache[name] = run_study(config, baseline, manager, tmp_path_factory.mktemp(name), progress=False)
+            cache[name] = run_single(config, baseline, manager, tmp_path_factory.mktemp(name), progress=False, in_process=True)
         return cache[name]
     return run
 
