@@ -29,23 +29,31 @@ def simulated():
     return simulator, assembly, simulator.simulate(assembly, None, traces=True)
 
 
-def test_every_figure_in_every_format(simulated, tmp_path):
+@pytest.fixture(scope="module")
+def written(simulated, tmp_path_factory):
+    """Every figure in every format, drawn once for the tests that read them (each figure is drawn
+    once and saved in each format, so an SVG here is the one a write of SVGs alone makes)."""
     simulator, assembly, result = simulated
-    written = simulator.write_plots(assembly, result, tmp_path, formats=("png", "svg", "pdf"))
-    assert {(p.stem, p.suffix) for p in written} == {(name, suffix) for name in FIGURES for suffix in (".png", ".svg", ".pdf")}
-    assert all(path.stat().st_size > 5000 for path in written)
+    folder = tmp_path_factory.mktemp("plots")
+    return folder, simulator.write_plots(assembly, result, folder, formats=("png", "svg", "pdf"))
 
 
-def test_course_figures_carry_a_map_coloured_by_speed(simulated, tmp_path):
-    simulator, assembly, result = simulated
-    simulator.write_plots(assembly, result, tmp_path, formats=("svg",))
-    endurance = (tmp_path / "speed_endurance.svg").read_text()
+def test_every_figure_in_every_format(written):
+    _, paths = written
+    assert {(p.stem, p.suffix) for p in paths} == {(name, suffix) for name in FIGURES for suffix in (".png", ".svg", ".pdf")}
+    assert all(path.stat().st_size > 5000 for path in paths)
+
+
+def test_course_figures_carry_a_map_coloured_by_speed(simulated, written):
+    _, _, result = simulated
+    folder, _ = written
+    endurance = (folder / "speed_endurance.svg").read_text()
     assert "coloured by speed, running lap" in endurance and "speed, km/h" in endurance
     assert "cornering limit" in endurance and "eq. 3." not in endurance  # legends in words
-    skidpad = (tmp_path / "skidpad.svg").read_text()
+    skidpad = (folder / "skidpad.svg").read_text()
     assert f"{result.events.skidpad.speed_kmh:.1f} km/h held constant" in skidpad
     assert f"lap {result.events.skidpad.time_s:.3f} s" in skidpad
-    energy = (tmp_path / "endurance_energy_per_lap.svg").read_text()
+    energy = (folder / "endurance_energy_per_lap.svg").read_text()
     assert "state of charge" in energy and "Wh left" in energy
 
 
