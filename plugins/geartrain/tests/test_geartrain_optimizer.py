@@ -31,32 +31,33 @@ def brute_force_lightest(target: float, slack: float, options: GearTrainOptions)
 
     Independent of the branch and bound, its mass bound and its root finder: each stage's damage
     constraints depend on its own face width only, so each stage's lightest durable width is
-    found with the other stage at its widest.
+    found by its own bisection, and one analyse call judges both stages' trial widths at once.
+    (Bisecting each stage with the other at its widest gave the same masses, bit for bit, on these
+    four option sets at five ratio windows, at twice the analyse calls.)
     """
     table = candidate_table(options.planets, options.max_outer_diameter_in)
     rows = np.flatnonzero(np.abs(table.gear_ratio - target) <= slack)
     design = table.rows(rows)
     dp1, dp2, n1, n3 = design["dp1"], design["dp2"], design["n1"], design["n3"]
     tolerance = options.face_width_rule_tolerance_in
-    bounds = [(8.0 / dp1 - tolerance, np.minimum(1.5, 2.0 * n1 / dp1)), (8.0 / dp2 - tolerance, np.minimum(1.5, 2.0 * n3 / dp2))]
+    lower = [8.0 / dp1 - tolerance, 8.0 / dp2 - tolerance]
+    upper = [np.minimum(1.5, 2.0 * n1 / dp1), np.minimum(1.5, 2.0 * n3 / dp2)]
     names = [("bending_damage_gear1_pct", "bending_damage_gear2_pct", "surface_damage_stage1_pct"),
              ("bending_damage_gear3_pct", "bending_damage_gear4_pct", "surface_damage_stage2_pct")]
 
-    def durable(stage: int, width: np.ndarray) -> np.ndarray:
-        widths = [bounds[0][1], bounds[1][1]]
-        widths[stage] = width
+    def durable(widths: list[np.ndarray]) -> list[np.ndarray]:
+        """Per stage, whether it is durable at its width of ``widths``."""
         _, g = analyse({**design, "fw1_in": widths[0], "fw2_in": widths[1]}, options)
-        return np.all([g[name] <= 0.0 for name in names[stage]], axis=0)
+        return [np.all([g[name] <= 0.0 for name in names[stage]], axis=0) for stage in (0, 1)]
 
-    lightest = []
-    for stage, (lower, upper) in enumerate(bounds):
-        low, high = lower.copy(), upper.copy()
-        for _ in range(40):  # 1.5 in / 2^40: far below the optimizer's own tolerance
-            middle = 0.5 * (low + high)
-            ok = durable(stage, middle)
-            low, high = np.where(ok, low, middle), np.where(ok, middle, high)
-        width = np.where(durable(stage, lower), lower, high)
-        lightest.append(np.where(durable(stage, upper), width, np.nan))
+    low, high = [width.copy() for width in lower], [width.copy() for width in upper]
+    for _ in range(40):  # 1.5 in / 2^40: far below the optimizer's own tolerance
+        middle = [0.5 * (a + b) for a, b in zip(low, high)]
+        ok = durable(middle)
+        low = [np.where(o, a, m) for o, a, m in zip(ok, low, middle)]
+        high = [np.where(o, m, b) for o, m, b in zip(ok, middle, high)]
+    at_lower, at_upper = durable(lower), durable(upper)
+    lightest = [np.where(at_upper[s], np.where(at_lower[s], lower[s], high[s]), np.nan) for s in (0, 1)]
     mass = axle_mass_kg(design["n1"], design["n2"], n3, design["n4"], dp1, dp2, lightest[0], lightest[1],
                         options.planets)
     return float(np.nanmin(mass))
