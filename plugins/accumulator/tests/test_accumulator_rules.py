@@ -1,5 +1,6 @@
 """Segment rules (FSAE 2025 EV.5.1.2), non-cell mass, and the certified optimum under them against brute force."""
 
+import functools
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +19,7 @@ TABLE_5_4_DESIGN_1 = {"cell": "TP6000", "n_parallel": 2, "n_bundles_width": 7, "
                       "n_modules_width": 1, "n_modules_length": 4}
 
 
+@functools.cache  # built by the first test that needs it, not at collection (in every xdist worker)
 def independent_space():
     """Every design's outputs and segment figures, written afresh from cells.yaml (no plugin module used)."""
     cells = yaml.safe_load((DATA / "cells.yaml").read_text())["cells"]
@@ -40,11 +42,8 @@ def independent_space():
     }
 
 
-SPACE = independent_space()
-
-
 def brute_force(values, rules=True, non_cell=(0.0, 0.0), slack_V=15.0, max_length=24.0, max_width=15.0):
-    s, eps = SPACE, 1e-9
+    s, eps = independent_space(), 1e-9
     ok = ((s["length"] <= max_length + eps) & (s["width"] <= max_width + eps) & (s["height"] <= 9.0)
           & (s["discharge"] >= 80000 - eps) & (s["bw"] * s["mw"] <= 36) & (s["bl"] * s["ml"] <= 48)
           & (np.abs(s["voltage"] - values["voltage_target_V"]) <= slack_V + eps)
