@@ -119,15 +119,22 @@ def probe(python: Path, code: str, *args: str, env: dict | None = None, cwd: Pat
 
 
 def study_seconds(python: Path, tree: Path, workers: int, study: str = "examples/studies/all_events_battery2.yaml") -> float:
+    return study_run(python, tree, workers, study)[0]
+
+
+def study_run(python: Path, tree: Path, workers: int, study: str = "examples/studies/all_events_battery2.yaml") -> tuple[float, float]:
+    """(wall, CPU) seconds of ``evmdo study STUDY --report``; CPU is the study's processes' user + system time."""
     evmdo = python.parent / "evmdo"
     with tempfile.TemporaryDirectory() as run_dir:
+        before = os.times()
         started = time.perf_counter()
         done = subprocess.run([str(evmdo), "study", study, "--workers", str(workers),
                                "--run-dir", run_dir, "--no-progress", "--report", "--json"], cwd=tree, capture_output=True, text=True)
         elapsed = time.perf_counter() - started
+        after = os.times()
     if done.returncode:
         raise SystemExit(f"study failed under {python}:\n{done.stderr[-2000:]}")
-    return elapsed
+    return elapsed, (after.children_user - before.children_user) + (after.children_system - before.children_system)
 
 
 def reduced_sweep(tree: Path, members: int) -> str:
@@ -278,9 +285,10 @@ def main() -> None:
     if "study" in rows:
         now, then = [], []
         for _ in range(args.repeats):
-            then.append(1e3 * study_seconds(old_python, old_tree, 2))
-            now.append(1e3 * study_seconds(new_python, ROOT, 2))
-        row("study", now, then)
+            then.append(study_run(old_python, old_tree, 2))
+            now.append(study_run(new_python, ROOT, 2))
+        row("study", [1e3 * wall for wall, _ in now], [1e3 * wall for wall, _ in then])
+        row("study CPU", [1e3 * cpu for _, cpu in now], [1e3 * cpu for _, cpu in then])
     if "sweep" in rows:  # long: one pair
         then, now = [1e3 * sweep_seconds(old_python, old_tree, args.sweep_members)], [1e3 * sweep_seconds(new_python, ROOT, args.sweep_members)]
         row("sweep", now, then, f" (first {args.sweep_members // 2} and {args.sweep_members} of {SWEEP_MEMBERS} members, "

@@ -7,6 +7,7 @@ The layout is documented in :mod:`evmdo.runs`.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import platform
@@ -45,6 +46,9 @@ def cpu_seconds() -> float:
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
+# Installed distributions do not change while a process runs; reading their metadata costs
+# about 25 ms of CPU per run, paid by each of a sweep's members (50 in the relaxed sweep).
+@functools.lru_cache(maxsize=None)
 def _version(name: str) -> str | None:
     try:
         return metadata.version(name)
@@ -54,12 +58,17 @@ def _version(name: str) -> str | None:
 
 def distributions() -> dict[str, str]:
     """evmdo and every distribution that registers evmdo plugins, with its version."""
+    return dict(_distributions())  # the caller's own copy
+
+
+@functools.lru_cache(maxsize=1)
+def _distributions() -> tuple[tuple[str, str], ...]:
     found = {"evmdo": _version("evmdo") or "unknown"}
     for entry in metadata.entry_points(group="evmdo"):
         dist = getattr(entry, "dist", None)
         if dist is not None:
             found[dist.metadata["Name"]] = dist.version
-    return dict(sorted(found.items()))
+    return tuple(sorted(found.items()))
 
 
 def _named_files(data: Any, key: str = "") -> Iterator[tuple[str, Path]]:
