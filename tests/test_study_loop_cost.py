@@ -158,3 +158,19 @@ def test_only_the_outermost_nomad_run_calls_the_work_while_it_searches():
                                 batch=lambda points: [nested(p) for p in points])
     assert result.evaluations == 8
     assert 4 <= len(calls) <= 8  # once per block of the outer run, none for the inner runs' 5 points each
+
+
+def test_the_installed_versions_are_read_once_per_process_and_each_caller_gets_its_own(monkeypatch):
+    from importlib import metadata
+
+    from evmdo.runs import capture
+
+    capture._distributions.cache_clear()
+    reads = []
+    entry_points = metadata.entry_points
+    monkeypatch.setattr(metadata, "entry_points", lambda **kw: reads.append(kw) or entry_points(**kw))
+    first = capture.distributions()
+    first["evmdo"] = "changed by the caller"
+    second = capture.distributions()
+    assert len(reads) == 1 and second["evmdo"] != "changed by the caller"
+    assert {"evmdo-aero", "evmdo-lapsim"} <= set(second)
