@@ -32,12 +32,24 @@ class ReportContext:
     formats: tuple[str, ...] = DEFAULT_FORMATS
     baseline: dict[str, Any] = field(default_factory=dict)
     best: dict[str, Any] | None = None
-    rows: list[dict[str, Any]] = field(default_factory=list)
     total: int = 0
     failed: int = 0
     finished: dict[str, Any] | None = None
     html_blocks: list[str] = field(default_factory=list)  # HTML report.html puts in place of the interactive section's paragraph
     _simulated: tuple[Any, Any, Any] | None = None
+    _rows: list[dict[str, Any]] | None = None
+
+    @property
+    def rows(self) -> list[dict[str, Any]]:
+        """Every recorded evaluation, in order (read on first use: parsing a long run's rows is a fifth of
+        a second, which the sections reading them pay beside the forked figures, not before the fork)."""
+        if self._rows is None:
+            self._rows = self.recorder.rows()
+        return self._rows
+
+    @rows.setter
+    def rows(self, rows: list[dict[str, Any]]) -> None:
+        self._rows = rows
 
     def _simulate(self) -> tuple[Any, Any, Any]:
         if self._simulated is None:

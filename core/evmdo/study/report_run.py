@@ -91,7 +91,7 @@ def _context(recorder: Recorder, manager: EvmdoPluginManager, out: Path, formats
         best = _best_so_far(config, recorder, manager)
     total, failed = recorder.counts()
     return ReportContext(config=config, recorder=recorder, manager=manager, out=out, formats=formats,
-                         baseline=recorder.meta("baseline"), best=best, rows=recorder.rows(), total=total,
+                         baseline=recorder.meta("baseline"), best=best, total=total,
                          failed=failed, finished=finished)
 
 
