@@ -68,6 +68,7 @@ def save_figure(figure, directory: Path, stem: str, formats: Sequence[str] = DEF
     """Save ``figure`` as ``directory/stem.<format>`` in every format, close it, return the files."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
+    _drop_finished_layout(figure)
     written = []
     for file_format in formats or DEFAULT_FORMATS:
         path = directory / f"{stem}.{file_format}"
@@ -76,6 +77,22 @@ def save_figure(figure, directory: Path, stem: str, formats: Sequence[str] = DEF
         written.append(path)
     pyplot().close(figure)
     return written
+
+
+def _drop_finished_layout(figure) -> None:
+    """Drop the placeholder layout engine ``figure.tight_layout()`` leaves behind.
+
+    While a figure has any layout engine, ``savefig`` first draws the whole figure without rendering
+    it, to run the engine; the placeholder's layout does nothing (``tight_layout`` has already placed
+    the axes), so that draw, a quarter to a third of a save, is wasted. Without it the file is byte for
+    byte the same (tested). A live engine (``layout="constrained"``) is kept: it still lays out.
+    """
+    import matplotlib
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine
+
+    automatic = matplotlib.rcParams["figure.autolayout"] or matplotlib.rcParams["figure.constrained_layout.use"]
+    if isinstance(figure.get_layout_engine(), PlaceHolderLayoutEngine) and not automatic:
+        figure.set_layout_engine(None)  # with neither rc setting, None is "no engine"
 
 
 def _metadata(file_format: str) -> dict[str, str | None]:
