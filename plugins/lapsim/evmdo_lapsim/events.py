@@ -178,14 +178,17 @@ def acceleration(performance: Performance, track, refs: ScoringReferences | None
                               score=scoring.acceleration_score(run.time_s, refs)), run
 
 
-def skidpad(performance: Performance, radius_m: float, refs: ScoringReferences | None = None) -> tuple[SkidpadResult, Trace]:
-    """Steady-state speed on the r = 9.125 m circle (thesis 3.4.2)."""
+def skidpad(performance: Performance, radius_m: float, refs: ScoringReferences | None = None,
+            trace: bool = True) -> tuple[SkidpadResult, Trace | None]:
+    """Steady-state speed on the r = 9.125 m circle (thesis 3.4.2); its trace unless ``trace`` is False."""
     speed = float(performance.steady.max_speed(np.array([1.0 / radius_m]))[0])
     circumference = 2.0 * math.pi * radius_m
     time = circumference / speed
-    trace = Trace(distance_m=[0.0, circumference], speed_mps=[speed, speed], steady_state_speed_mps=[speed, speed],
-                  braking_speed_mps=[speed, speed], ax_mps2=[0.0, 0.0], ay_mps2=[speed**2 / radius_m] * 2)
-    return SkidpadResult(time_s=time, speed_kmh=speed * 3.6, score=scoring.skidpad_score(time, refs)), trace
+    result = SkidpadResult(time_s=time, speed_kmh=speed * 3.6, score=scoring.skidpad_score(time, refs))
+    if not trace:
+        return result, None
+    return result, Trace(distance_m=[0.0, circumference], speed_mps=[speed, speed], steady_state_speed_mps=[speed, speed],
+                         braking_speed_mps=[speed, speed], ax_mps2=[0.0, 0.0], ay_mps2=[speed**2 / radius_m] * 2)
 
 
 def autocross(performance: Performance, track, refs: ScoringReferences | None = None) -> tuple[AutocrossResult, Run]:

@@ -107,39 +107,42 @@ def solve(p, drive, brake, inv_dv, inv_da, capability, inverse_square, top_speed
         joined_at = count
     wheels, segments = np.empty((count, 3, 4)), np.zeros((count, SEGMENT_ROWS))
     segment_energy(p, speeds, lengths, curvature, charge_power, wheels, segments, joined_at)
-    if sag[4] > 0.0:
-        _pack_losses(segments, joined_at, sag)
     if merged:
         wheels[joined_at:] = merge_wheels[joined_at:]
         segments[joined_at:] = merge_segments[joined_at:]
-    return speeds, steady, envelope, wheels, segments, _totals(speeds, lengths, wheels, segments, sag)
+    return speeds, steady, envelope, wheels, segments, _totals(speeds, lengths, wheels, segments, sag, joined_at)
+
+
+@njit(inline=True)
+def _pack_loss(segments, s, open_circuit, resistance, auxiliary):
+    """``sag.with_pack_losses`` on segment s: I^2 R added to what is drawn, withheld from what is regenerated."""
+    time = segments[s, TIME]
+    traction = (segments[s, OUT_J] - segments[s, IN_J]) / time if time > 0 else 0.0
+    terminal = traction + auxiliary
+    root = math.sqrt(max(open_circuit * open_circuit - 4.0 * resistance * terminal, 0.0))
+    current = 2.0 * terminal / (open_circuit + root)
+    loss = current * current * resistance * time if math.isfinite(time) else 0.0
+    if terminal >= 0.0:
+        segments[s, OUT_J] += loss
+    else:
+        segments[s, IN_J] -= loss
+    segments[s, PACK_J] = loss
 
 
 @njit
-def _pack_losses(segments, stop, sag):
-    """``sag.with_pack_losses`` on segments [0, stop): I^2 R added to what is drawn, withheld from what is regenerated."""
-    open_circuit, resistance, auxiliary = sag[0], sag[1], sag[2]
-    for s in range(stop):
-        time = segments[s, TIME]
-        traction = (segments[s, OUT_J] - segments[s, IN_J]) / time if time > 0 else 0.0
-        terminal = traction + auxiliary
-        root = math.sqrt(max(open_circuit * open_circuit - 4.0 * resistance * terminal, 0.0))
-        current = 2.0 * terminal / (open_circuit + root)
-        loss = current * current * resistance * time if math.isfinite(time) else 0.0
-        if terminal >= 0.0:
-            segments[s, OUT_J] += loss
-        else:
-            segments[s, IN_J] -= loss
-        segments[s, PACK_J] = loss
+def _totals(speeds, lengths, wheels, segments, sag, losses_until):
+    """The run's sums and ``loads.run_loads`` (chain losses per finite segment) in one pass.
 
-
-@njit
-def _totals(speeds, lengths, wheels, segments, sag):
-    """The run's sums and ``loads.run_loads`` (chain losses per finite segment) in one pass."""
-    auxiliary, inverter_efficiency = sag[2], sag[3]
+    With the pack on (``sag[4]``), segments [0, losses_until) get their I^2 R first, in the same
+    pass (the merged tail's segments are the earlier run's, losses included).
+    """
+    open_circuit, resistance, auxiliary, inverter_efficiency = sag[0], sag[1], sag[2], sag[3]
+    pack_on = sag[4] > 0.0
     totals = np.zeros(TOTALS)
     peak_power, peak_losses = auxiliary, 0.0
     for s in range(lengths.size):
+        if pack_on and s < losses_until:
+            _pack_loss(segments, s, open_circuit, resistance, auxiliary)
         time = segments[s, TIME]
         totals[TOTAL_TIME] += time
         totals[TOTAL_OUT_J] += segments[s, OUT_J]

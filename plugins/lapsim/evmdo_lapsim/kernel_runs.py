@@ -60,10 +60,12 @@ def tabulate_cells(table, axes, inv_dv, inv_da, v, curvature):
     j = 0 if curvature == 0.0 else min(int(v * v * curvature * inv_da), jmax)
     last = j if curvature == 0.0 else j + 1
     for row in range(i, i + 2):
+        state_known = False
         for column in range(j, last + 1):
             if table[row, column] == table[row, column]:
                 continue
-            state = speed_state(p, speeds[row])
+            if not state_known:  # one speed state per grid speed, as the full grid computes it
+                state, state_known = speed_state(p, speeds[row]), True
             if braking:
                 table[row, column] = brake_deceleration(p, state, lateral[column])
             else:

@@ -148,7 +148,8 @@ class LapSim(LapSimulator):
             trace_map["acceleration"] = run.trace() if traces else None
             loads["acceleration"] = event_loads([(run_loads(prepared.vehicle, run), 1)])
         if "skidpad" in chosen:
-            results["skidpad"], trace_map["skidpad"] = ev.skidpad(prepared.events, self.settings.skidpad_radius_m, refs)
+            results["skidpad"], trace_map["skidpad"] = ev.skidpad(prepared.events, self.settings.skidpad_radius_m, refs,
+                                                                       trace=traces)
         if "autocross" in chosen:
             results["autocross"], run = ev.autocross(prepared.events, self.track("autocross", competition), refs)
             trace_map["autocross"] = run.trace() if traces else None
