@@ -217,18 +217,18 @@ def electrical_power(p, state, v, forces, scale):
     """Battery power of wheel forces ``forces * scale`` at speed v (negative regenerating), W.
 
     The two motors of an axle turn at the same speed, so equal forces (the common case: water-
-    filled or motor-limited) draw the same power: it is computed once. Written out wheel by
-    wheel: a loop indexing the force and speed tuples by a variable cost a tenth of a segment's
-    bookkeeping. The powers are summed in wheel order, as the loop summed them.
+    filled or motor-limited) draw the same power: it is computed once. One call site of
+    :func:`motor_power` (a loop), so numba inlines its body once: compile time grows with the
+    number of inlined copies.
     """
-    f0, f1, f2, f3 = forces[0] * scale, forces[1] * scale, forces[2] * scale, forces[3] * scale
-    p0 = motor_power(p, f0, state[5], v, 0)
-    p1 = p0 if f1 == f0 else motor_power(p, f1, state[5], v, 0)
-    p2 = motor_power(p, f2, state[6], v, 1)
-    p3 = p2 if f3 == f2 else motor_power(p, f3, state[6], v, 1)
-    total = 0.0
-    total += p0
-    total += p1
-    total += p2
-    total += p3
+    total, previous_force, previous_power = 0.0, math.nan, 0.0
+    for wheel in range(4):
+        axle = wheel >> 1
+        force = forces[wheel] * scale
+        if wheel & 1 and force == previous_force:  # the inner motor of the axle, as loaded as the outer one
+            power = previous_power
+        else:
+            power = motor_power(p, force, state[5 + axle], v, axle)
+        previous_force, previous_power = force, power
+        total += power
     return total

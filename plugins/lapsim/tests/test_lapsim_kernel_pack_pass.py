@@ -1,11 +1,9 @@
-"""The kernel's written-out loops against the loops they replaced, bit for bit.
+"""The kernel's fused pass against the two passes it replaced, bit for bit.
 
-``kernel_physics.electrical_power`` sums the four motors' powers written out wheel by wheel,
-and ``kernel_lap._totals`` books each segment's pack I^2 R in the pass that sums the run (it
-was a pass of its own before). The replaced code is kept here, transcribed as plain Python on
-floats (the same IEEE operations in the same order), and each new kernel must give exactly its
-numbers: on the baseline vehicle's parameter vector at random operating points (equal, unequal,
-zero and regenerating forces), and on a solved endurance run with the pack on.
+``kernel_lap._totals`` books each segment's pack I^2 R in the pass that sums the run (it was a
+pass of its own before). The replaced code is kept here, transcribed as plain Python on floats
+(the same IEEE operations in the same order), and the kernel must give exactly its numbers, on
+a solved endurance run with the pack on, over the whole lap and over a merged run's head.
 """
 
 from __future__ import annotations
@@ -15,55 +13,11 @@ import math
 import numpy as np
 import pytest
 
-from evmdo_lapsim import events as ev, kernel, kernel_lap as kl, kernel_physics as kp
+from evmdo_lapsim import events as ev, kernel, kernel_lap as kl
 from evmdo_lapsim.baseline import baseline_assembly
 from evmdo_lapsim.simulator import LapSim, Prepared
 
 pytestmark = pytest.mark.skipif(not kernel.AVAILABLE, reason="numba is not importable")
-
-
-def looped_electrical_power(p, state, v, forces, scale):
-    """The per-wheel loop ``electrical_power`` was: an axle's inner motor reuses the outer one's power when equal."""
-    total, previous_force, previous_power = 0.0, math.nan, 0.0
-    for wheel in range(4):
-        axle = wheel >> 1
-        force = forces[wheel] * scale
-        if wheel & 1 and force == previous_force:
-            power = previous_power
-        else:
-            power = kp.motor_power(p, force, state[5 + axle], v, axle)
-        previous_force, previous_power = force, power
-        total += power
-    return total
-
-
-def random_forces(rng: np.random.Generator) -> tuple[float, float, float, float]:
-    kind = rng.integers(4)
-    front, rear = rng.uniform(-2500.0, 2500.0, 2)
-    if kind == 0:  # water-filled: equal per axle
-        return (front, front, rear, rear)
-    if kind == 1:  # one wheel of each axle at its limit
-        return (front, front * rng.uniform(0.2, 1.0), rear * rng.uniform(0.2, 1.0), rear)
-    if kind == 2:  # coasting wheels
-        return (0.0, 0.0, rear, 0.0)
-    return tuple(rng.uniform(-2500.0, 2500.0, 4))  # type: ignore[return-value]
-
-
-def test_electrical_power_equals_the_per_wheel_loop():
-    simulator = LapSim(kernel=True)
-    prepared = Prepared(baseline_assembly(), simulator.settings, True)
-    p = kernel.vehicle_parameters(prepared.vehicle)
-    rng = np.random.default_rng(13)
-    checked = 0
-    for speed in rng.uniform(0.5, 35.0, 200):
-        state = kp.speed_state(p, float(speed))
-        for _ in range(5):
-            forces = tuple(float(f) for f in random_forces(rng))
-            scale = float(rng.choice([1.0, rng.uniform(0.3, 1.0)]))
-            expected = looped_electrical_power(p, state, float(speed), forces, scale)
-            assert kp.electrical_power(p, state, float(speed), forces, scale) == expected
-            checked += 1
-    assert checked == 1000
 
 
 def two_pass_totals(speeds, lengths, wheels, segments, sag, stop):
