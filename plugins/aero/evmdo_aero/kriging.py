@@ -40,12 +40,19 @@ def matern52_correlation(points: np.ndarray, train: np.ndarray, theta: np.ndarra
     single exponential of the summed scaled distances, in place: one exp per matrix, not one
     per input (what makes 1 000 predictions fast).
     """
-    points, train = points * theta, train * theta  # theta > 0: theta |a - b| = |theta a - theta b|
-    total = np.zeros((len(points), len(train)))
+    # theta > 0: theta |a - b| = |theta a - theta b|
+    return matern52_of_scaled(points * theta, (train * theta).T)
+
+
+def matern52_of_scaled(points: np.ndarray, train_by_input: np.ndarray) -> np.ndarray:
+    """The matern52 correlation of theta-scaled ``points`` (... x n x d) with theta-scaled training inputs
+    given input by input (... x d x nt): ... x n x nt, leading axes broadcast (one per output when stacked)."""
+    shape = np.broadcast_shapes(points.shape[:-1] + (1,), train_by_input.shape[:-2] + (1, train_by_input.shape[-1]))
+    total = np.zeros(shape)
     product = np.ones_like(total)
     scaled, polynomial = np.empty_like(total), np.empty_like(total)
-    for k in range(points.shape[1]):
-        np.subtract(points[:, k, None], train[None, :, k], out=scaled)
+    for k in range(points.shape[-1]):
+        np.subtract(points[..., :, k, None], train_by_input[..., None, k, :], out=scaled)
         np.abs(scaled, out=scaled)
         total += scaled
         np.multiply(scaled, 5.0 / 3.0, out=polynomial)  # 1 + s (sqrt5 + 5/3 s)

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kriging import PREDICTION_BLOCK_ROWS, SQRT5, KrigingPredictor, correlation_factor
+from .kriging import PREDICTION_BLOCK_ROWS, SQRT5, KrigingPredictor, correlation_factor, matern52_of_scaled
 
 try:
     import numba
@@ -129,19 +129,7 @@ class StackedKriging:
             exponent, product = np.empty(shape), np.empty(shape)
             _matern52_parts(np.ascontiguousarray(points), self.train_scaled, exponent, product)
             return product * np.exp(exponent, out=exponent)
-        total, product = np.zeros(shape), np.ones(shape)
-        scaled, polynomial = np.empty(shape), np.empty(shape)
-        for k in range(normalised.shape[1]):
-            np.subtract(points[:, :, k, None], self.train_scaled[:, None, k, :], out=scaled)
-            np.abs(scaled, out=scaled)
-            total += scaled
-            np.multiply(scaled, 5.0 / 3.0, out=polynomial)  # 1 + s (sqrt5 + 5/3 s)
-            polynomial += SQRT5
-            polynomial *= scaled
-            polynomial += 1.0
-            product *= polynomial
-        total *= -SQRT5
-        return product * np.exp(total, out=total)
+        return matern52_of_scaled(points, self.train_scaled)
 
     def fixed_weights(self, fixed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The normalised ``fixed`` first inputs and, per output, :meth:`KrigingPredictor.fixed_weight`'s weight."""
