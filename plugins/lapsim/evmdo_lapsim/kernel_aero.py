@@ -52,6 +52,31 @@ def _sprung_ride_heights(q, lift, front_share, static_front, static_rear, rate_f
     return front, rear
 
 
+@njit(inline=True)
+def _damped_iteration(axes, grid, lift_at, share_at, shape, speeds, q, front, rear, target_front, target_rear, damping,
+                      static_front, static_rear, rate_front, rate_rear, added_front, added_lift):
+    """One damped step of every speed's ride heights towards the springs' (``target_*``, undamped): the largest change.
+
+    ``axes`` holds the three axes flat, ``grid`` the lift and share grids at ``lift_at`` and
+    ``share_at`` (the same array as ``axes`` for a full map's flat vector).
+    """
+    speed_count, front_count, rear_count = shape
+    front_at, rear_at = speed_count, speed_count + front_count
+    change = 0.0
+    for s in range(speeds.size):
+        at_speed = _weights(axes, 0, speed_count, speeds[s])
+        at_front, at_rear = _weights(axes, front_at, front_count, front[s]), _weights(axes, rear_at, rear_count, rear[s])
+        target_front[s], target_rear[s] = _sprung_ride_heights(
+            q[s], _trilinear(grid, lift_at, shape, at_speed, at_front, at_rear),
+            _trilinear(grid, share_at, shape, at_speed, at_front, at_rear),
+            static_front, static_rear, rate_front, rate_rear, added_front, added_lift)
+        change = max(change, abs(target_front[s] - front[s]), abs(target_rear[s] - rear[s]))
+    for s in range(speeds.size):
+        front[s] += damping * (target_front[s] - front[s])
+        rear[s] += damping * (target_rear[s] - rear[s])
+    return change
+
+
 @njit
 def aero_table(flat, shape, speeds, q, static_front, static_rear, rate_front, rate_rear, added_front, added_lift,
                iterations, tolerance):
@@ -70,18 +95,8 @@ def aero_table(flat, shape, speeds, q, static_front, static_rear, rate_front, ra
     new_front, new_rear = np.empty(count), np.empty(count)
     damping = 1.0 if iterations == 1 else 0.5
     for _ in range(iterations):
-        change = 0.0
-        for s in range(count):
-            at_speed = _weights(flat, 0, speed_count, speeds[s])
-            at_front, at_rear = _weights(flat, front_at, front_count, front[s]), _weights(flat, rear_at, rear_count, rear[s])
-            new_front[s], new_rear[s] = _sprung_ride_heights(
-                q[s], _trilinear(flat, lift_at, shape, at_speed, at_front, at_rear),
-                _trilinear(flat, share_at, shape, at_speed, at_front, at_rear),
-                static_front, static_rear, rate_front, rate_rear, added_front, added_lift)
-            change = max(change, abs(new_front[s] - front[s]), abs(new_rear[s] - rear[s]))
-        for s in range(count):
-            front[s] += damping * (new_front[s] - front[s])
-            rear[s] += damping * (new_rear[s] - rear[s])
+        change = _damped_iteration(flat, flat, lift_at, share_at, shape, speeds, q, front, rear, new_front, new_rear, damping,
+                                   static_front, static_rear, rate_front, rate_rear, added_front, added_lift)
         if change < tolerance:
             break
     lift, drag, share = np.empty(count), np.empty(count), np.empty(count)
@@ -161,18 +176,8 @@ def aero_table_on_nodes(axes, shape, values, known, constants, state, progress, 
             return needed
         if progress[1] == 1 or progress[0] >= iterations:
             break
-        change = 0.0
-        for s in range(count):
-            at_speed = _weights(axes, 0, speed_count, speeds[s])
-            at_front, at_rear = _weights(axes, front_at, front_count, front[s]), _weights(axes, rear_at, rear_count, rear[s])
-            target_front[s], target_rear[s] = _sprung_ride_heights(
-                q[s], _trilinear(values, 0, shape, at_speed, at_front, at_rear),
-                _trilinear(values, share_at, shape, at_speed, at_front, at_rear),
-                static_front, static_rear, rate_front, rate_rear, added_front, added_lift)
-            change = max(change, abs(target_front[s] - front[s]), abs(target_rear[s] - rear[s]))
-        for s in range(count):
-            front[s] += damping * (target_front[s] - front[s])
-            rear[s] += damping * (target_rear[s] - rear[s])
+        change = _damped_iteration(axes, values, 0, share_at, shape, speeds, q, front, rear, target_front, target_rear,
+                                   damping, static_front, static_rear, rate_front, rate_rear, added_front, added_lift)
         progress[0] += 1
         if change < tolerance:
             progress[1] = 1
