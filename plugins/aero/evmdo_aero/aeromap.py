@@ -15,6 +15,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from evmdo.cache import BoundedCache
 from evmdo.contracts import AeroMap
 from evmdo.contracts.aero_map import GRIDS
 
@@ -29,7 +30,8 @@ def map_axes(settings: AeroSettings) -> tuple[np.ndarray, np.ndarray, np.ndarray
     return grid.speed_mps.values(), grid.ride_height_front_mm.values(), grid.ride_height_rear_mm.values()
 
 
-_AXES: dict[int, tuple[AeroSettings, tuple[np.ndarray, np.ndarray, np.ndarray]]] = {}
+#: map axes per settings object, kept with the settings so that their id stays theirs
+_AXES: BoundedCache[tuple[AeroSettings, tuple[np.ndarray, np.ndarray, np.ndarray]]] = BoundedCache(8)
 
 
 def _kept_axes(settings: AeroSettings) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -40,12 +42,11 @@ def _kept_axes(settings: AeroSettings) -> tuple[np.ndarray, np.ndarray, np.ndarr
     """
     kept = _AXES.get(id(settings))
     if kept is None or kept[0] is not settings:
-        if len(_AXES) >= 8:
-            _AXES.clear()
         axes = map_axes(settings)
         for axis in axes:
             axis.setflags(write=False)
-        kept = _AXES[id(settings)] = (settings, axes)
+        kept = (settings, axes)
+        _AXES.put(id(settings), kept)
     return kept[1]
 
 

@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from evmdo.cache import BoundedCache
+
 from .contraction import blocked_dots, dgemm_blocks, tensor_nodes
 
 KERNELS = ("squar_exp", "matern52")
@@ -153,18 +155,18 @@ class KrigingPredictor:
         evaluation, so they are kept (a few grids; the frozen dataclass's ``__dict__`` holds them).
         """
         key = (n_fixed, *(np.asarray(axis, float).tobytes() for axis in axes))
-        kept = self.__dict__.setdefault("_axis_factor_cache", {})
-        if key not in kept:
-            if len(kept) >= AXIS_FACTOR_GRIDS:
-                kept.clear()
+        kept = self.__dict__.setdefault("_axis_factor_cache", BoundedCache(AXIS_FACTOR_GRIDS))
+        found = kept.get(key)
+        if found is None:
             factors, axes_normalised = [], []
             for j, axis in enumerate(axes, start=n_fixed):
                 normalised = (np.asarray(axis, float) - self.x_offset[j]) / self.x_scale[j]
                 axes_normalised.append(normalised)
                 factors.append(correlation_factor(normalised[:, None] - self.x_train_normalised[None, :, j], self.theta[j],
                                                   self.corr))
-            kept[key] = (factors, axes_normalised)
-        return kept[key]
+            found = (factors, axes_normalised)
+            kept.put(key, found)
+        return found
 
     def fixed_weight(self, fixed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The normalised ``fixed`` first inputs and gamma times their correlation factors (one weight per training point)."""
@@ -268,7 +270,8 @@ class GridNodes:
         return predictor.y_mean + predictor.y_std * (trend + correlated)
 
 
-_STACKED: dict[tuple[int, ...], tuple[list[np.ndarray], tuple[np.ndarray, ...], np.ndarray, np.ndarray, np.ndarray]] = {}
+_STACKED: BoundedCache[tuple[list[np.ndarray], tuple[np.ndarray, ...], np.ndarray, np.ndarray, np.ndarray]] = \
+    BoundedCache(AXIS_FACTOR_GRIDS)
 
 
 class StackedGrids:
@@ -286,17 +289,17 @@ class StackedGrids:
             blocks = grids[0]._blocks()
             if blocks is not None:
                 key = tuple(id(factor) for grid in grids for factor in grid.factors)  # the predictors' kept axis factors
-                if key not in _STACKED:
-                    if len(_STACKED) >= AXIS_FACTOR_GRIDS:
-                        _STACKED.clear()
+                stacked = _STACKED.get(key)
+                if stacked is None:
                     # everything but the weights depends on the predictors and the grid only: once per process,
                     # the constant trends included (a constant trend does not depend on the design)
-                    _STACKED[key] = ([factor for grid in grids for factor in grid.factors],  # held: their ids stay theirs
-                                     tuple(np.stack([grid.factors[k] for grid in grids]) for k in range(3)),
-                                     np.array([grid.predictor.y_mean for grid in grids])[:, None],
-                                     np.array([grid.predictor.y_std for grid in grids])[:, None],
-                                     np.array([grid.constant_trend() for grid in grids], dtype=float)[:, None])
-                _, factors, y_mean, y_std, trend = _STACKED[key]
+                    stacked = ([factor for grid in grids for factor in grid.factors],  # held: their ids stay theirs
+                               tuple(np.stack([grid.factors[k] for grid in grids]) for k in range(3)),
+                               np.array([grid.predictor.y_mean for grid in grids])[:, None],
+                               np.array([grid.predictor.y_std for grid in grids])[:, None],
+                               np.array([grid.constant_trend() for grid in grids], dtype=float)[:, None])
+                    _STACKED.put(key, stacked)
+                _, factors, y_mean, y_std, trend = stacked
                 self._compiled = (np.stack([grid.weight for grid in grids]), factors, blocks, y_mean, y_std, trend)
 
     def at(self, indices: tuple[np.ndarray, ...]) -> np.ndarray:
