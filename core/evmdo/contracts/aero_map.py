@@ -212,14 +212,20 @@ class AeroMap(Contract):
         assert self._node_values is not None
         return self._node_values[:, flat]
 
-    def fill_nodes(self, flat_indices: np.ndarray) -> None:
-        """Compute the nodes of ``flat_indices`` not yet known, in one call of the source (nothing on a full map)."""
+    def fill_nodes(self, flat_indices: np.ndarray, distinct: bool = False) -> None:
+        """Compute the nodes of ``flat_indices`` not yet known, in one call of the source (nothing on a full map).
+
+        ``distinct``: the caller vouches that the indices are distinct, not yet known and sorted
+        (a simulator's kernel that lists them so), and the memo skips sorting out its own: a node
+        listed wrongly is only computed again, to the same value.
+        """
         private = self._lazy_state()
         source, values, known = private["_node_source"], private["_node_values"], private["_node_known"]
         if source is None or values is None or known is None:
             return
         flat = np.asarray(flat_indices, dtype=np.intp).ravel()
-        missing = np.unique(flat[~known[flat]])  # a simulator asks for shared cell corners many times over
+        # a simulator asks for shared cell corners many times over: each is computed once
+        missing = flat if distinct else np.unique(flat[~known[flat]])
         if missing.size == 0:
             return
         computed = np.asarray(source.nodes(missing), dtype=float)

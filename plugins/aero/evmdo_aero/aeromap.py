@@ -60,7 +60,7 @@ class SurrogateNodes:
     def nodes(self, flat_indices: np.ndarray) -> np.ndarray:
         if self._stacked is None:
             self._stacked = StackedGrids(list(self._grids.values()))
-        return self._stacked.at(np.unravel_index(np.asarray(flat_indices, dtype=np.intp), self._stacked.shape))
+        return self._stacked.at_flat(np.asarray(flat_indices, dtype=np.intp))
 
     def grids(self) -> dict[str, np.ndarray]:
         return {name: grid.grid() for name, grid in self._grids.items()}

@@ -72,8 +72,10 @@ if numba is not None:
         return total
 
     @numba.njit(cache=True)
-    def _tensor_nodes(weights, first, second, last, first_index, second_index, last_index, blocks):  # pragma: no cover
-        grids, length, count = weights.shape[0], weights.shape[1], first_index.size
+    def _tensor_nodes(weights, first, second, last, flat, blocks):  # pragma: no cover
+        grids, length, count = weights.shape[0], weights.shape[1], flat.size
+        row_nodes = second.shape[1] * last.shape[1]  # the flat index in C order: (first * second + second) * last + last
+        first_index, second_index, last_index = flat // row_nodes, (flat // last.shape[1]) % second.shape[1], flat % last.shape[1]
         total = np.zeros((grids, count))
         products = np.empty((4, length))
         nodes = np.empty(4, dtype=np.int64)
@@ -120,8 +122,15 @@ def tensor_nodes(weights: np.ndarray, factors: tuple[np.ndarray, np.ndarray, np.
     ``weights``: grids x training points; ``factors``: per axis, grids x axis nodes x training
     points; ``indices``: one index array per axis.
     """
-    first, second, last = (np.asarray(index, dtype=np.int64) for index in indices)
-    return _tensor_nodes(weights, *factors, first, second, last, blocks)
+    shape = tuple(factor.shape[1] for factor in factors)
+    flat = np.ravel_multi_index(tuple(np.asarray(index, dtype=np.int64) for index in indices), shape)
+    return tensor_nodes_flat(weights, factors, flat, blocks)
+
+
+def tensor_nodes_flat(weights: np.ndarray, factors: tuple[np.ndarray, np.ndarray, np.ndarray], flat: np.ndarray,
+                      blocks: np.ndarray) -> np.ndarray:
+    """:func:`tensor_nodes` at flat node indices (C order over the factors' axis nodes): no index arrays per axis to build."""
+    return _tensor_nodes(weights, factors[0], factors[1], factors[2], np.asarray(flat, dtype=np.int64), blocks)
 
 
 def blocked_dots(rows_t: np.ndarray, others_t: np.ndarray, blocks: np.ndarray) -> np.ndarray:

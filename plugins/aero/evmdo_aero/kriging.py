@@ -16,7 +16,7 @@ import numpy as np
 
 from evmdo.cache import BoundedCache
 
-from .contraction import blocked_dots, dgemm_blocks, tensor_nodes
+from .contraction import blocked_dots, dgemm_blocks, tensor_nodes, tensor_nodes_flat
 
 KERNELS = ("squar_exp", "matern52")
 TRENDS = ("constant", "linear", "quadratic")
@@ -308,3 +308,10 @@ class StackedGrids:
             return np.stack([grid.at(indices) for grid in self.grids])
         weights, factors, blocks, y_mean, y_std, trend = self._compiled
         return y_mean + y_std * (trend + tensor_nodes(weights, factors, indices, blocks))
+
+    def at_flat(self, flat_indices: np.ndarray) -> np.ndarray:
+        """:meth:`at` of flat node indices (C order over :attr:`shape`): what a lazy map's memo asks for."""
+        if self._compiled is None:
+            return self.at(np.unravel_index(flat_indices, self.shape))
+        weights, factors, blocks, y_mean, y_std, trend = self._compiled
+        return y_mean + y_std * (trend + tensor_nodes_flat(weights, factors, flat_indices, blocks))

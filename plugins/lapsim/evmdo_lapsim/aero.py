@@ -148,8 +148,9 @@ def _on_nodes(aero_map: AeroMap, speed_mps, q, rate_front, rate_rear, added_fron
     progress = np.zeros(2, dtype=np.int64)
     missing = np.empty(8 * (1 + len(PREFETCH_FRACTIONS)) * count, dtype=np.int64)  # corners per speed
     flat_values = values.reshape(-1)
-    while needed := aero_table_on_nodes(axes, shape, flat_values, known, constants, state, progress, missing):
-        aero_map.fill_nodes(missing[:needed])
+    listed = np.zeros(known.size, dtype=bool)  # the kernel's scratch: which nodes it has listed in ``missing``
+    while needed := aero_table_on_nodes(axes, shape, flat_values, known, constants, state, progress, missing, listed):
+        aero_map.fill_nodes(missing[:needed], distinct=True)  # listed once each and sorted by the kernel
     return state[2], state[3], state[6], state[7], state[8]
 
 

@@ -117,8 +117,10 @@ def _steady_lateral(vehicle: VehicleModel, speeds: np.ndarray, power_limit_W: fl
 
 
 def steady_state_limits(vehicle: VehicleModel, speeds: np.ndarray, power_limit_W: float,
-                        compiled: bool = False) -> SteadyStateLimits:
-    lateral = _steady_lateral(vehicle, speeds, power_limit_W, compiled)
+                        compiled: bool = False, lateral: np.ndarray | None = None) -> SteadyStateLimits:
+    """The steady cornering capability at ``speeds`` and the top speed; ``lateral``: the capability, computed already."""
+    if lateral is None:
+        lateral = _steady_lateral(vehicle, speeds, power_limit_W, compiled)
     top = vehicle.rpm_limited_speed_mps
     unpowered = np.nonzero((lateral < 0) & (speeds > 0) & (speeds < top))[0]
     if unpowered.size:  # drag or power caps the top speed below the rpm limit: find it between grid nodes
@@ -204,7 +206,8 @@ def performance_pair(vehicle: VehicleModel, power_limit_W: float, other_power_li
     """
     powers = [min(limit, vehicle.battery.discharge_power_W) for limit in (power_limit_W, other_power_limit_W)]
     speeds = speed_grid(vehicle, speed_step_mps)
-    steadies = [steady_state_limits(vehicle, speeds, power, True) for power in powers]
+    capabilities = kernel.steady_lateral_pair(vehicle, speeds, powers[0], powers[1])  # one bisection per speed for both limits
+    steadies = [steady_state_limits(vehicle, speeds, power, True, lateral) for power, lateral in zip(powers, capabilities)]
     laterals = [lateral_grid(float(steady.lateral_capability_mps2.max()) * 1.02, lateral_step_mps2) for steady in steadies]
     if lazy:
         untabulated = lambda lateral: np.full((speeds.size, lateral.size), np.nan)  # noqa: E731

@@ -21,7 +21,8 @@ from .motor import MINIMUM_EFFICIENCY, RPM_PER_RADPS
 from .vehicle import VehicleModel
 
 __all__ = ["AVAILABLE", "KernelUnavailableWarning", "default_enabled", "enabled", "vehicle_parameters",
-           "acceleration_grids", "acceleration_grids_pair", "steady_lateral", "power_limited_top_speed", "braking_envelope", "forward_sweep",
+           "acceleration_grids", "acceleration_grids_pair", "steady_lateral", "steady_lateral_pair",
+           "power_limited_top_speed", "braking_envelope", "forward_sweep",
            "segment_energy", "solve_run"]
 
 
@@ -143,6 +144,13 @@ def acceleration_grids_pair(vehicle: VehicleModel, speeds: np.ndarray, lateral: 
 def steady_lateral(vehicle: VehicleModel, speeds: np.ndarray, power_limit_W: float, iterations: int = kp.STEADY_ITERATIONS):
     """Steady lateral capability at each speed, m/s^2 (-1 where a straight fails)."""
     return kernel_tables.steady_lateral_grid(vehicle_parameters(vehicle), np.asarray(speeds, dtype=float), float(power_limit_W), iterations)
+
+
+def steady_lateral_pair(vehicle: VehicleModel, speeds: np.ndarray, power_limit_W: float, other_power_limit_W: float,
+                        iterations: int = kp.STEADY_ITERATIONS) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`steady_lateral` at two power limits in one compiled pass (each speed's bisection once)."""
+    return kernel_tables.steady_lateral_grid_pair(vehicle_parameters(vehicle), np.asarray(speeds, dtype=float), float(power_limit_W),
+                                                  float(other_power_limit_W), iterations)
 
 
 def power_limited_top_speed(vehicle: VehicleModel, low: float, high: float, power_limit_W: float, bisections: int) -> float:

@@ -110,26 +110,42 @@ def aero_table(flat, shape, speeds, q, static_front, static_rear, rate_front, ra
 
 
 @njit(inline=True)
-def _missing_corners(values_known, shape, speed_weights, front_weights, rear_weights, missing, count):
-    """Append the flat indices of the cell's corners not yet known to ``missing`` (from ``count``); the new count."""
+def _missing_corners(values_known, listed, shape, speed_weights, front_weights, rear_weights, missing, count):
+    """Append the flat indices of the cell's corners not yet known nor ``listed`` to ``missing`` (from ``count``),
+    marking them listed; the new count."""
     front_count, rear_count = shape[1], shape[2]
     for ii in (speed_weights[0], speed_weights[1]):
         for jj in (front_weights[0], front_weights[1]):
             for kk in (rear_weights[0], rear_weights[1]):
                 node = (ii * front_count + jj) * rear_count + kk
-                if not values_known[node]:
+                if not values_known[node] and not listed[node]:
+                    listed[node] = True
                     missing[count] = node
                     count += 1
     return count
 
 
 @njit(inline=True)
-def _missing_at(axes, shape, known, speed, front, rear, missing, count):
+def _missing_at(axes, shape, known, listed, speed, front, rear, missing, count):
     """:func:`_missing_corners` of the cell at (speed, front, rear)."""
     speed_count, front_count, rear_count = shape
-    return _missing_corners(known, shape, _weights(axes, 0, speed_count, speed),
+    return _missing_corners(known, listed, shape, _weights(axes, 0, speed_count, speed),
                             _weights(axes, speed_count, front_count, front),
                             _weights(axes, speed_count + front_count, rear_count, rear), missing, count)
+
+
+@njit(inline=True)
+def _sorted_unlisted(missing, listed, count):
+    """Sort ``missing[:count]`` in place (insertion: the list comes nearly sorted, speed by speed) and clear their marks."""
+    for k in range(1, count):
+        node, at = missing[k], k
+        while at > 0 and missing[at - 1] > node:
+            missing[at] = missing[at - 1]
+            at -= 1
+        missing[at] = node
+    for k in range(count):
+        listed[missing[k]] = False
+    return count
 
 
 #: Where the damped iteration heads from ride heights x towards their last target T: x + (T - x) times these.
@@ -137,7 +153,7 @@ PREFETCH_FRACTIONS = (0.5, 0.75, 0.875, 1.0)
 
 
 @njit
-def aero_table_on_nodes(axes, shape, values, known, constants, state, progress, missing):
+def aero_table_on_nodes(axes, shape, values, known, constants, state, progress, missing, listed):
     """:func:`aero_table` on a map known only at some nodes: stops when it needs others, resumes where it stopped.
 
     ``axes``: the three axes, flat; ``values``: lift, drag and share at every node, flat (grid after
@@ -150,7 +166,8 @@ def aero_table_on_nodes(axes, shape, values, known, constants, state, progress, 
     heights it starts from) and before the final coefficients, the cells' unknown corners go to
     ``missing`` and their count is returned: the caller fills them and calls again (with them, the
     corners of the cells the iteration heads for, to save calls: whether known or not changes no
-    value). 0 means done: ``lift``, ``drag``, ``share`` hold the result. The arithmetic is
+    value). They are listed once each and sorted, as ``np.unique`` would give them (``listed``:
+    a scratch mask over the nodes, all False between calls). 0 means done: ``lift``, ``drag``, ``share`` hold the result. The arithmetic is
     :func:`aero_table`'s, value for value.
     """
     static_front, static_rear, rate_front, rate_rear = constants[0], constants[1], constants[2], constants[3]
@@ -166,14 +183,15 @@ def aero_table_on_nodes(axes, shape, values, known, constants, state, progress, 
     while True:
         needed = 0
         for s in range(count):
-            needed = _missing_at(axes, shape, known, speeds[s], front[s], rear[s], missing, needed)
+            needed = _missing_at(axes, shape, known, listed, speeds[s], front[s], rear[s], missing, needed)
         if needed:
             for s in range(count):
                 if not np.isnan(target_front[s]):
                     for fraction in PREFETCH_FRACTIONS:
-                        needed = _missing_at(axes, shape, known, speeds[s], front[s] + fraction * (target_front[s] - front[s]),
+                        needed = _missing_at(axes, shape, known, listed, speeds[s],
+                                             front[s] + fraction * (target_front[s] - front[s]),
                                              rear[s] + fraction * (target_rear[s] - rear[s]), missing, needed)
-            return needed
+            return _sorted_unlisted(missing, listed, needed)
         if progress[1] == 1 or progress[0] >= iterations:
             break
         change = _damped_iteration(axes, values, 0, share_at, shape, speeds, q, front, rear, target_front, target_rear,

@@ -90,9 +90,17 @@ def brake_deceleration(p, state, ay):
 
 @njit
 def steady_lateral(p, v, power_limit, iterations):
-    """Largest steady lateral acceleration at speed v; -1 where even a straight fails (bisection).
+    """Largest steady lateral acceleration at speed v; -1 where even a straight fails (bisection)."""
+    lateral, straight_power, motors_hold = steady_lateral_parts(p, v, iterations)
+    return lateral if straight_power <= power_limit and motors_hold else -1.0
 
-    Not inlined: called once per grid speed, and compiled once for both of its callers.
+
+@njit
+def steady_lateral_parts(p, v, iterations):
+    """:func:`steady_lateral`'s bisected lateral acceleration, the battery power of the straight at v, and whether
+    the motors overcome the resistance there: the bisection does not depend on the power limit.
+
+    Not inlined: called once per grid speed, and compiled once for all of its callers.
     """
     state = speed_state(p, v)
     front_motor, rear_motor = state[7], state[8]
@@ -101,7 +109,7 @@ def steady_lateral(p, v, power_limit, iterations):
     front_share = front_motor / max(motor_total, 1e-9) * resistance
     rear_share = rear_motor / max(motor_total, 1e-9) * resistance
     shared = (front_share, front_share, rear_share, rear_share)
-    powered = electrical_power(p, state, v, shared, 1.0) <= power_limit and motor_total >= resistance
+    straight_power = electrical_power(p, state, v, shared, 1.0)
     mu_top = max(p[MUY_REF], p[MUX_REF]) - min(p[MUY_SENS], 0.0) * p[FZ_REF]
     low, high = 0.0, 1.5 * mu_top * (state[0] + state[1]) / p[MASS]
     for _ in range(iterations):
@@ -117,7 +125,7 @@ def steady_lateral(p, v, power_limit, iterations):
             low = middle
         else:
             high = middle
-    return low if powered else -1.0
+    return low, straight_power, motor_total >= resistance
 
 
 @njit
@@ -127,6 +135,17 @@ def steady_lateral_grid(p, speeds, power_limit, iterations):
     for i in range(speeds.size):
         out[i] = steady_lateral(p, speeds[i], power_limit, iterations)
     return out
+
+
+@njit
+def steady_lateral_grid_pair(p, speeds, power_limit, other_power_limit, iterations):
+    """``steady_lateral_grid`` at two power limits, each speed's bisection run once for both (the same values)."""
+    out, other = np.empty(speeds.size), np.empty(speeds.size)
+    for i in range(speeds.size):
+        lateral, straight_power, motors_hold = steady_lateral_parts(p, speeds[i], iterations)
+        out[i] = lateral if straight_power <= power_limit and motors_hold else -1.0
+        other[i] = lateral if straight_power <= other_power_limit and motors_hold else -1.0
+    return out, other
 
 
 @njit
