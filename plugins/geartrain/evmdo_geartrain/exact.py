@@ -53,6 +53,13 @@ class FaceWidthMemo:
         memo.ratio_rank, memo.sorted_mass_kg = table.ratio_rank, np.full(len(table), np.nan)
         return memo
 
+    def write(self, rows: np.ndarray, fw1_in: np.ndarray, fw2_in: np.ndarray, mass_kg: np.ndarray) -> None:
+        """Record the lightest durable face widths of ``rows`` and their masses (the mass last: it marks a row known)."""
+        self.fw1_in[rows], self.fw2_in[rows] = fw1_in, fw2_in
+        self.mass_kg[rows] = mass_kg
+        if self.sorted_mass_kg is not None and self.ratio_rank is not None:
+            self.sorted_mass_kg[self.ratio_rank[rows]] = mass_kg
+
 
 def _log_excess(load, context: DurabilityContext, log_face):
     """log(worst damage / limit), floored so that regula falsi stays finite on hugely durable faces."""
@@ -120,11 +127,9 @@ def fill_face_widths(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarra
     fw1_bounds, fw2_bounds = table.face_width_bounds_in(todo)
     lower, upper = np.concatenate([fw1_bounds[0], fw2_bounds[0]]), np.concatenate([fw1_bounds[1], fw2_bounds[1]])
     widths = _lightest_durable(both, context, lower, upper)
-    memo.fw1_in[todo], memo.fw2_in[todo] = widths[:todo.size], widths[todo.size:]
+    fw1_in, fw2_in = widths[:todo.size], widths[todo.size:]
     per_fw = table.mass_per_fw_kg_per_in(todo)
-    memo.mass_kg[todo] = per_fw[0] * memo.fw1_in[todo] + per_fw[1] * memo.fw2_in[todo]
-    if memo.sorted_mass_kg is not None and memo.ratio_rank is not None:
-        memo.sorted_mass_kg[memo.ratio_rank[todo]] = memo.mass_kg[todo]
+    memo.write(todo, fw1_in, fw2_in, per_fw[0] * fw1_in + per_fw[1] * fw2_in)
 
 
 @dataclass

@@ -13,6 +13,7 @@ from evmdo.contracts import Evaluation, GearTrainProperties, SubsystemSpec, Vehi
 from evmdo.protocol import LocalProblem, Solution
 from evmdo.subsystem import Subsystem
 
+from . import warm_cache
 from .candidates import CandidateTable, candidate_table
 from .durability import stage_loads
 from .exact import ExactResult, FaceWidthMemo, branch_and_bound, window_search
@@ -40,14 +41,24 @@ def _table(options: GearTrainOptions) -> CandidateTable:
     return candidate_table(options.planets, options.max_outer_diameter_in, options.face_width_rule_tolerance_in)
 
 
-def _evaluations(arrays: dict[str, np.ndarray], options: GearTrainOptions, designs: list[dict]) -> list[Evaluation]:
-    """The evaluations (margins included) of designs given as arrays, one per entry of ``designs``."""
+def _analysed(arrays: dict[str, np.ndarray], options: GearTrainOptions) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """The outputs (margins included) and constraints of designs given as arrays, one entry per design."""
     context = durability_context(options)
     loads = stage_loads(arrays, context.bins, context.steel, options.planets)  # shared by both analyses
     outputs, constraints = analyse(arrays, options, loads)
     outputs.update(design_margins(arrays, options, loads))
+    return outputs, {k: np.asarray(v, dtype=float) for k, v in constraints.items()}
+
+
+def _evaluations(arrays: dict[str, np.ndarray], options: GearTrainOptions, designs: list[dict]) -> list[Evaluation]:
+    """The evaluations (margins included) of designs given as arrays, one per entry of ``designs``."""
+    return _evaluations_of(*_analysed(arrays, options), designs)
+
+
+def _evaluations_of(outputs: dict[str, np.ndarray], constraints: dict[str, np.ndarray], designs: list[dict]) -> list[Evaluation]:
+    """One evaluation per entry of ``designs`` from its outputs' and constraints' arrays."""
     outputs_lists = {k: v.tolist() for k, v in outputs.items()}
-    constraint_lists = {k: np.asarray(v, dtype=float).tolist() for k, v in constraints.items()}
+    constraint_lists = {k: v.tolist() for k, v in constraints.items()}
     return [Evaluation(design=checked, outputs={k: v[i] for k, v in outputs_lists.items()},
                        constraints={k: v[i] for k, v in constraint_lists.items()}) for i, checked in enumerate(designs)]
 
@@ -97,20 +108,36 @@ class GeartrainSubsystem(Subsystem):
 
         Done at the WARM_AFTER_CALLS-th window with them (a study, not a test's few calls). About
         a second, after which a window is a masked look-up and its optimum's evaluation a cache
-        hit (``warmup``); the evaluations are those one design at a time gives.
+        hit (``warmup``); the evaluations are those one design at a time gives. The numbers are
+        kept on disk (``warm_cache``): a later process with the same options, slack and model
+        reads them instead.
         """
         options, seen = problem.options, self.__dict__.setdefault("_windows_seen", {})
         seen[options, slack] = calls = seen.get((options, slack), 0) + 1
-        if calls != WARM_AFTER_CALLS or not warm_windows(table, memo, context, slack):
+        if calls != WARM_AFTER_CALLS:
             return
-        rows = window_optima(table, memo, slack)
+        key = warm_cache.warm_key(table, context, options, slack)
+        record = warm_cache.load(key, len(table))
+        if record is not None:
+            record.fill(memo)
+        else:
+            if not warm_windows(table, memo, context, slack):
+                return
+            optima = window_optima(table, memo, slack)
+            outputs, constraints = _analysed(self._optima_arrays(table, memo, optima), options) if optima.size else ({}, {})
+            record = warm_cache.WarmRecord.of(memo, optima, outputs, constraints)
+            warm_cache.store(key, record)
+        rows = record.optima
         if rows.size == 0:
             return
-        arrays = table.rows(rows) | {"fw1_in": memo.fw1_in[rows], "fw2_in": memo.fw2_in[rows]}
         designs = [self.check_design(self._row_design(table, int(row), memo.fw1_in[row], memo.fw2_in[row])) for row in rows]
         cache = self._evaluation_cache()
-        for checked, evaluation in zip(designs, _evaluations(arrays, options, designs)):
+        for checked, evaluation in zip(designs, _evaluations_of(record.outputs, record.constraints, designs)):
             cache.put((tuple(sorted(checked.items())), options), evaluation)
+
+    @staticmethod
+    def _optima_arrays(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarray) -> dict[str, np.ndarray]:
+        return table.rows(rows) | {"fw1_in": memo.fw1_in[rows], "fw2_in": memo.fw2_in[rows]}
 
     def objective(self, outputs: Mapping[str, Any], options: GearTrainOptions | None = None) -> Any:
         """Problem 4.11 minimises the axle pair's gear-train mass."""
