@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import importlib
 import os
 import platform
 import tempfile
@@ -30,6 +31,7 @@ import zipfile
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -54,14 +56,12 @@ def cache_folder() -> Path | None:
 
 def _cpu_features() -> str:
     """The CPU features numpy dispatches its kernels on (its exp, and the BLAS it loads, differ by them)."""
-    try:
-        from numpy._core._multiarray_umath import __cpu_features__ as features  # type: ignore[attr-defined]
-    except ImportError:  # numpy < 2
-        try:
-            from numpy.core._multiarray_umath import __cpu_features__ as features  # type: ignore[attr-defined,no-redef]
-        except ImportError:
-            return platform.processor()
-    return ",".join(sorted(name for name, enabled in features.items() if enabled))
+    for module in ("numpy._core._multiarray_umath", "numpy.core._multiarray_umath"):  # numpy 2, numpy 1
+        with contextlib.suppress(ImportError):
+            features = getattr(importlib.import_module(module), "__cpu_features__", None)
+            if features:
+                return ",".join(sorted(name for name, enabled in features.items() if enabled))
+    return platform.processor()
 
 
 @lru_cache(maxsize=1)
@@ -131,7 +131,9 @@ class WarmRecord:
         constraints = {k[len(CONSTRAINT):]: v for k, v in arrays.items() if k.startswith(CONSTRAINT)}
         if any(v.shape[:1] != optima.shape for v in (*outputs.values(), *constraints.values())):
             return None
-        return cls(rows, *per_row, optima, outputs, constraints)  # type: ignore[arg-type]
+        fw1_in, fw2_in, mass_kg = per_row
+        assert fw1_in is not None and fw2_in is not None and mass_kg is not None  # checked above
+        return cls(rows, fw1_in, fw2_in, mass_kg, optima, outputs, constraints)
 
 
 def load(key: str, size: int) -> WarmRecord | None:
@@ -157,7 +159,8 @@ def store(key: str, record: WarmRecord) -> bool:
         folder.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile(dir=folder, prefix=f".{key}.", suffix=".tmp", delete=False) as handle:
             temporary = Path(handle.name)
-            np.savez(handle, **record.arrays())
+            arrays: dict[str, Any] = record.arrays()  # names as given (numpy's stubs type **kwds as allow_pickle too)
+            np.savez(handle, **arrays)
         os.replace(temporary, folder / f"{key}.npz")
     except OSError:
         if temporary is not None:
