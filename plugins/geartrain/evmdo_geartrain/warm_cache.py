@@ -9,7 +9,8 @@ a file named by a digest of everything it depends on:
 * every option (the slack included) and the durability context (steel, spectrum bins, factors);
 * the candidate table (tooth sets, planets, face-width tolerance);
 * the model: every source and data file of this package;
-* the arithmetic: numpy's version and the CPU features its kernels dispatch on (exp, BLAS sums).
+* the arithmetic: Python's, numpy's and scipy's versions and the CPU features numpy's kernels
+  dispatch on (exp, BLAS sums).
 
 A changed option, spectrum or line of the model names another file; nothing is changed in place.
 The folder is ``$EVMDO_CACHE_DIR/geartrain`` (``$XDG_CACHE_HOME/evmdo/geartrain``, else
@@ -26,6 +27,7 @@ import hashlib
 import importlib
 import os
 import platform
+import sys
 import tempfile
 import zipfile
 from dataclasses import dataclass
@@ -34,6 +36,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import scipy
 
 from .candidates import CandidateTable
 from .exact import FaceWidthMemo
@@ -71,7 +74,8 @@ def model_digest() -> str:
     for path in sorted([*PACKAGE.glob("*.py"), *(PACKAGE / "data").rglob("*")]):
         if path.is_file():
             digest.update(path.relative_to(PACKAGE).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
-    digest.update(f"{np.__version__}\0{platform.machine()}\0{_cpu_features()}".encode())
+    versions = (sys.version_info[:2], np.__version__, scipy.__version__)  # scipy interpolates the J factors
+    digest.update(f"{versions}\0{platform.machine()}\0{_cpu_features()}".encode())
     return digest.hexdigest()
 
 
