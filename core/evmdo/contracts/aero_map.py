@@ -182,8 +182,9 @@ class AeroMap(Contract):
                                        static_ride_height_front_mm=float(static_ride_height_front_mm),
                                        static_ride_height_rear_mm=float(static_ride_height_rear_mm), source=str(source))
         size = math.prod(aero_map.grid_shape)
-        aero_map._lazy_state().update(_node_source=node_source, _node_values=np.zeros((len(GRIDS), size)),
-                                             _node_known=np.zeros(size, dtype=bool))
+        # values are read only where known (every reader goes by the mask): not zeroed, three grids' worth each map
+        aero_map._lazy_state().update(_node_source=node_source, _node_values=np.empty((len(GRIDS), size)),
+                                      _node_known=np.zeros(size, dtype=bool))
         return aero_map
 
     def _lazy_state(self) -> dict[str, Any]:

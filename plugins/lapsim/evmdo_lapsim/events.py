@@ -22,7 +22,7 @@ from evmdo.contracts import (
 )
 
 from . import kernel, kernel_lap, scoring
-from .energy import JOULE_PER_WH, SegmentEnergy, joined, segment_energy as reference_segment_energy, tail
+from .energy import JOULE_PER_WH, JoinedEnergy, SegmentEnergy, joined, segment_energy as reference_segment_energy, tail
 from .envelope import Performance
 from .parameters import read_yaml
 from .sag import with_pack_losses
@@ -71,6 +71,7 @@ class Run:
     energy: SegmentEnergy
     auxiliary_power_W: float = 0.0
     kernel_arrays: tuple | None = None   # the compiled kernel's own output (``kernel.solve_run``), when it solved the run
+    joins: Run | None = None  # the earlier run whose segments this one's are from their join on (kernel_arrays: the head's)
 
     @cached_property
     def time_s(self) -> float:
@@ -126,8 +127,8 @@ def _compiled_run(performance: Performance, lengths: np.ndarray, curvature: np.n
                   closed: bool, merge: Run | None) -> Run:
     """One run solved by the kernel in a single call (``kernel_lap.solve``); the same Run as the reference's."""
     solved = kernel.solve_run(performance, lengths, curvature, start_speed_mps, closed, regeneration_cap_W(performance),
-                              None if merge is None else merge.kernel_arrays)
-    speeds, steady, envelope, wheels, segments, _ = solved
+                              None if merge is None else _merge_arrays(merge))
+    speeds, steady, envelope, wheels, segments, _ = solved  # a merged run's per-segment arrays: its head's
     wheels, rows = wheels.transpose(1, 2, 0), segments.T  # [3, 4, n] and [10, n] views of the segment-major arrays
     if merge is not None:  # the envelopes are the earlier run's, as in the reference
         steady, envelope = merge.profile.steady_state_mps, merge.profile.braking_mps
@@ -139,8 +140,26 @@ def _compiled_run(performance: Performance, lengths: np.ndarray, curvature: np.n
                            friction_brake_J=rows[kernel_lap.FRICTION_J],
                            pack_loss_J=rows[kernel_lap.PACK_J] if vehicle.voltage_dependent else None)
     return Run(lengths_m=lengths, curvature_1pm=curvature,
-               profile=SpeedProfile(speed_mps=speeds, steady_state_mps=steady, braking_mps=envelope), energy=energy,
-               auxiliary_power_W=vehicle.auxiliary_power_W, kernel_arrays=solved)
+               profile=SpeedProfile(speed_mps=speeds, steady_state_mps=steady, braking_mps=envelope),
+               energy=energy if merge is None else JoinedEnergy(energy, merge.energy),
+               auxiliary_power_W=vehicle.auxiliary_power_W, kernel_arrays=solved, joins=merge)
+
+
+def _merge_arrays(run: Run) -> tuple:
+    """What ``kernel.solve_run`` takes of the run a later one merges into: speeds, caps, envelope, then its segments in full."""
+    assert run.kernel_arrays is not None
+    return (*run.kernel_arrays[:3], *_segment_arrays(run))
+
+
+def _segment_arrays(run: Run) -> tuple[np.ndarray, np.ndarray]:
+    """A compiled run's per-wheel [n, 3, 4] and per-segment [n, 10] arrays in full (a merged run's tail from the run it joins)."""
+    assert run.kernel_arrays is not None
+    wheels, segments = run.kernel_arrays[3], run.kernel_arrays[4]
+    if run.joins is None:
+        return wheels, segments
+    earlier_wheels, earlier_segments = _segment_arrays(run.joins)
+    head = wheels.shape[0]
+    return np.concatenate([wheels, earlier_wheels[head:]]), np.concatenate([segments, earlier_segments[head:]])
 
 
 def solve_run(performance: Performance, track, start_speed_mps: float, closed: bool, merge: Run | None = None) -> Run:

@@ -253,7 +253,9 @@ def solve_run(performance, lengths: np.ndarray, curvature: np.ndarray, start_spe
               charge_power_W: float, merge=None):
     """``kernel_lap.solve`` on a performance: (speeds, caps, envelope, per-wheel, per-segment, totals).
 
-    ``merge`` is the earlier run's own tuple (``Run.kernel_arrays``).
+    ``merge``: the earlier run's speeds, caps, envelope and its per-wheel and per-segment arrays in
+    full (``Run.kernel_arrays``, a merged run's completed by ``events._segment_arrays``); a merged
+    run's own per-wheel and per-segment arrays are its head's, up to where it joins the earlier run.
     """
     p, drive, brake, steps, lateral_steps, capability, inverse_square, top_speed, sag, lazy = _run_arguments(performance)
     merge_speed, merge_steady, merge_braking, merge_wheels, merge_segments = (

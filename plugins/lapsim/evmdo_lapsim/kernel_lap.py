@@ -79,7 +79,10 @@ def braking_envelope(brake, inv_dv, inv_da, lengths, curvatures, caps, closed, l
 def solve(p, drive, brake, inv_dv, inv_da, capability, inverse_square, top_speed, lengths, curvature, start_speed,
           closed, charge_power, merge_speed, merge_steady, merge_braking, merge_wheels, merge_segments, merged, sag,
           drive_lazy, drive_axes, brake_lazy, brake_axes):
-    """Speeds, caps, envelope [n+1], per-wheel [n, 3, 4] and per-segment [n, 10] arrays and totals of one run.
+    """Speeds, caps, envelope [n+1], per-wheel [h, 3, 4] and per-segment [h, 10] arrays and totals of one run.
+
+    h = n but for a merged run, whose segments from its join with the earlier run on (h of n)
+    are the earlier run's ``merge_*`` and are not repeated here.
 
     ``inv_dv``, ``inv_da``: inverse grid steps of the (drive, brake) tables. ``merged``: a later
     run joining ``merge_*`` (the standing lap) where it meets it; its segments from there on are
@@ -105,12 +108,14 @@ def solve(p, drive, brake, inv_dv, inv_da, capability, inverse_square, top_speed
         speeds = forward_sweep(drive, inv_dv[0], inv_da[0], lengths, magnitude, envelope, start_speed, envelope, False,
                                drive_lazy, drive_axes)
         joined_at = count
-    wheels, segments = np.empty((count, 3, 4)), np.zeros((count, SEGMENT_ROWS))
+    # a merged run keeps only its head's segments: from the join on they are the earlier run's (not copied)
+    wheels, segments = np.empty((joined_at, 3, 4)), np.empty((joined_at, SEGMENT_ROWS))
     segment_energy(p, speeds, lengths, curvature, charge_power, wheels, segments, joined_at)
-    if merged:
-        wheels[joined_at:] = merge_wheels[joined_at:]
-        segments[joined_at:] = merge_segments[joined_at:]
-    return speeds, steady, envelope, wheels, segments, _totals(speeds, lengths, wheels, segments, sag, joined_at)
+    if sag[4] <= 0.0:  # no pack: no I^2 R (with it, _totals books every head segment's)
+        segments[:, PACK_J] = 0.0
+    tail_wheels, tail_segments = (merge_wheels, merge_segments) if merged else (wheels, segments)
+    return speeds, steady, envelope, wheels, segments, _joined_totals(speeds, lengths, wheels, segments, sag, joined_at,
+                                                                       tail_wheels, tail_segments)
 
 
 @njit(inline=True)
@@ -129,51 +134,67 @@ def _pack_loss(segments, s, open_circuit, resistance, auxiliary):
     segments[s, PACK_J] = loss
 
 
+@njit(inline=True)
+def _book_segment(totals, speeds, lengths, wheels, segments, s, auxiliary, inverter_efficiency, peak_power, peak_losses):
+    """Segment s (of ``wheels``, ``segments``) added to the run's sums; the peaks of power and losses with it."""
+    time = segments[s, TIME]
+    totals[TOTAL_TIME] += time
+    totals[TOTAL_OUT_J] += segments[s, OUT_J]
+    totals[TOTAL_IN_J] += segments[s, IN_J]
+    totals[TOTAL_DRAG_J] += segments[s, DRAG_J]
+    totals[DISTANCE] += lengths[s]
+    totals[FRICTION_TOTAL_J] += segments[s, FRICTION_J]
+    totals[REGENERATED_J] += segments[s, IN_J]
+    if not (math.isfinite(time) and time > 0):
+        return peak_power, peak_losses
+    battery = (segments[s, OUT_J] - segments[s, IN_J] - segments[s, PACK_J]) / time
+    shaft, force = 0.0, 0.0
+    for w in range(4):
+        shaft += wheels[s, 1, w] * wheels[s, 2, w]
+        force += wheels[s, 0, w]
+    shaft /= 60.0 / (2.0 * math.pi)
+    wheel = force * (0.5 * (speeds[s] + speeds[s + 1]))
+    if battery > 0:
+        inverter = battery * (1.0 - inverter_efficiency)
+    else:
+        inverter = -battery * (1.0 / inverter_efficiency - 1.0)
+    motor = max(battery - shaft - inverter, 0.0)
+    power = battery + auxiliary
+    totals[DURATION] += time
+    totals[MOTOR_J] += motor * time
+    totals[INVERTER_J] += inverter * time
+    totals[GEAR_J] += abs(shaft - wheel) * time
+    totals[POWER_SQUARED_TIME] += power * power * time
+    totals[PACK_TOTAL_J] += segments[s, PACK_J]
+    return max(peak_power, power), max(peak_losses, motor + inverter)
+
+
 @njit
 def _totals(speeds, lengths, wheels, segments, sag, losses_until):
+    """:func:`_joined_totals` of one run's own arrays: pack losses on segments [0, losses_until), every segment summed."""
+    return _joined_totals(speeds, lengths, wheels, segments, sag, losses_until, wheels, segments)
+
+
+@njit
+def _joined_totals(speeds, lengths, head_wheels, head_segments, sag, head, tail_wheels, tail_segments):
     """The run's sums and ``loads.run_loads`` (chain losses per finite segment) in one pass.
 
-    With the pack on (``sag[4]``), segments [0, losses_until) get their I^2 R first, in the same
-    pass (the merged tail's segments are the earlier run's, losses included).
+    Segments [0, head) are ``head_*``'s (with the pack on, ``sag[4]``, they get their I^2 R first,
+    in the same pass); those from ``head`` on, a merged run's tail, are the earlier run's
+    ``tail_*`` (losses included), read in place. Summed in segment order either way.
     """
     open_circuit, resistance, auxiliary, inverter_efficiency = sag[0], sag[1], sag[2], sag[3]
     pack_on = sag[4] > 0.0
     totals = np.zeros(TOTALS)
     peak_power, peak_losses = auxiliary, 0.0
-    for s in range(lengths.size):
-        if pack_on and s < losses_until:
-            _pack_loss(segments, s, open_circuit, resistance, auxiliary)
-        time = segments[s, TIME]
-        totals[TOTAL_TIME] += time
-        totals[TOTAL_OUT_J] += segments[s, OUT_J]
-        totals[TOTAL_IN_J] += segments[s, IN_J]
-        totals[TOTAL_DRAG_J] += segments[s, DRAG_J]
-        totals[DISTANCE] += lengths[s]
-        totals[FRICTION_TOTAL_J] += segments[s, FRICTION_J]
-        totals[REGENERATED_J] += segments[s, IN_J]
-        if not (math.isfinite(time) and time > 0):
-            continue
-        battery = (segments[s, OUT_J] - segments[s, IN_J] - segments[s, PACK_J]) / time
-        shaft, force = 0.0, 0.0
-        for w in range(4):
-            shaft += wheels[s, 1, w] * wheels[s, 2, w]
-            force += wheels[s, 0, w]
-        shaft /= 60.0 / (2.0 * math.pi)
-        wheel = force * (0.5 * (speeds[s] + speeds[s + 1]))
-        if battery > 0:
-            inverter = battery * (1.0 - inverter_efficiency)
-        else:
-            inverter = -battery * (1.0 / inverter_efficiency - 1.0)
-        motor = max(battery - shaft - inverter, 0.0)
-        power = battery + auxiliary
-        totals[DURATION] += time
-        totals[MOTOR_J] += motor * time
-        totals[INVERTER_J] += inverter * time
-        totals[GEAR_J] += abs(shaft - wheel) * time
-        totals[POWER_SQUARED_TIME] += power * power * time
-        totals[PACK_TOTAL_J] += segments[s, PACK_J]
-        peak_power = max(peak_power, power)
-        peak_losses = max(peak_losses, motor + inverter)
+    for s in range(head):
+        if pack_on:
+            _pack_loss(head_segments, s, open_circuit, resistance, auxiliary)
+        peak_power, peak_losses = _book_segment(totals, speeds, lengths, head_wheels, head_segments, s, auxiliary,
+                                                inverter_efficiency, peak_power, peak_losses)
+    for s in range(head, lengths.size):
+        peak_power, peak_losses = _book_segment(totals, speeds, lengths, tail_wheels, tail_segments, s, auxiliary,
+                                                inverter_efficiency, peak_power, peak_losses)
     totals[AUXILIARY_J] = auxiliary * totals[DURATION]
     totals[PEAK_POWER], totals[PEAK_LOSSES] = peak_power, peak_losses
     return totals

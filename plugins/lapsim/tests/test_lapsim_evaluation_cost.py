@@ -74,7 +74,8 @@ def test_a_distinct_fill_keeps_the_same_memo():
     nodes = np.array([3, 17, 400, 401, 6000])
     vouched.fill_nodes(nodes, distinct=True)
     filtered.fill_nodes(np.concatenate([nodes[::-1], nodes]))
-    assert all(np.array_equal(a, b) for a, b in zip(vouched.node_buffers(), filtered.node_buffers()))
+    (values, known), (other_values, other_known) = vouched.node_buffers(), filtered.node_buffers()
+    assert np.array_equal(known, other_known) and np.array_equal(values[:, known], other_values[:, known])  # unknown: never read
     vouched.fill_nodes(np.array([17, 17, 5]), distinct=True)  # a wrong vouch costs a recomputation, never a value
     full = np.stack([grids[name].ravel() for name in GRIDS])
     values, known = vouched.node_buffers()
@@ -94,3 +95,49 @@ def test_the_steady_capability_at_two_limits_is_each_limits_own(seed):
         assert np.array_equal(lateral, kernel.steady_lateral(vehicle, speeds, limit))
     if seed is None:
         assert not np.array_equal(pair[0], pair[1])  # the limits differ somewhere: the test can tell them apart
+
+
+@pytest.mark.parametrize("voltage_model", ["fixed_600V", "voltage_dependent"])
+def test_a_merged_run_keeps_its_head_and_sums_as_the_copied_arrays_did(voltage_model):
+    """The running lap's segments from its join on are the standing lap's: not copied, read in place, the same sums."""
+    from dataclasses import replace
+
+    from evmdo_lapsim import events as ev, kernel_lap as kl
+    from evmdo_lapsim.energy import JoinedEnergy, SegmentEnergy
+    from evmdo_lapsim.simulator import Prepared
+
+    simulator = LapSim(kernel=True)
+    prepared = Prepared(baseline_assembly(motor_voltage_model=voltage_model), simulator.settings, True, lazy=True)
+    track = simulator.track("endurance")
+    standing = ev.solve_run(prepared.endurance, track, 0.0, True)
+    running = ev.solve_run(prepared.endurance, track, float(standing.profile.speed_mps[-1]), True, merge=standing)
+    assert running.kernel_arrays is not None and running.joins is standing
+    speeds, _, _, head_wheels, head_segments, totals = running.kernel_arrays
+    head = head_wheels.shape[0]
+    assert 0 < head < running.lengths_m.size and head_segments.shape[0] == head
+    # what the kernel did before: the head's arrays, the standing lap's copied after them, summed over the copy
+    wheels = np.concatenate([head_wheels, standing.kernel_arrays[3][head:]])
+    segments = np.concatenate([head_segments, standing.kernel_arrays[4][head:]])
+    sag = kernel._run_arguments(prepared.endurance)[8]
+    assert np.array_equal(totals, kl._totals(speeds, running.lengths_m, wheels, segments.copy(), sag, 0))
+    assert isinstance(running.energy, JoinedEnergy)
+    copied = ev._segment_arrays(running)
+    assert np.array_equal(copied[0], wheels) and np.array_equal(copied[1], segments)
+    for name in SegmentEnergy.__dataclass_fields__:  # the lazily joined record: the old full arrays' views
+        value = getattr(running.energy, name)
+        if name == "pack_loss_J" and voltage_model == "fixed_600V":
+            assert value is None
+            continue
+        rows = {"wheel_force_N": wheels[:, 0].T, "motor_torque_Nm": wheels[:, 1].T, "motor_speed_rpm": wheels[:, 2].T}
+        column = {"time_s": kl.TIME, "ax_mps2": kl.AX, "ay_mps2": kl.AY, "battery_out_J": kl.OUT_J, "battery_in_J": kl.IN_J,
+                  "drag_J": kl.DRAG_J, "rolling_J": kl.ROLLING_J, "friction_brake_J": kl.FRICTION_J, "pack_loss_J": kl.PACK_J}
+        expected = rows[name] if name in rows else segments[:, column[name]]
+        assert np.array_equal(value, expected), name
+    plain = replace(running.energy, drag_J=running.energy.drag_J * 2)  # every field passed: an ordinary record
+    assert np.array_equal(plain.drag_J, 2 * running.energy.drag_J) and np.array_equal(plain.time_s, running.energy.time_s)
+    # a run merging into a merged one gets the merged run's segments in full
+    again = ev.solve_run(prepared.endurance, track, float(running.profile.speed_mps[-1]), True, merge=running)
+    whole = replace(running, kernel_arrays=(*running.kernel_arrays[:3], wheels, segments, totals), joins=None)
+    same = ev.solve_run(prepared.endurance, track, float(running.profile.speed_mps[-1]), True, merge=whole)
+    assert again.kernel_arrays is not None and same.kernel_arrays is not None
+    assert all(np.array_equal(a, b) for a, b in zip(again.kernel_arrays, same.kernel_arrays))
