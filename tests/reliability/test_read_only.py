@@ -45,6 +45,19 @@ def _as_reader(*args: str, cwd: Path, writable: Path) -> subprocess.CompletedPro
     return subprocess.run(command, cwd=cwd, env=env, capture_output=True, text=True, timeout=120)
 
 
+def _give_font_cache(config_dir: Path) -> None:
+    """The reader's matplotlib folder with the font list this process uses, as a user who has drawn before
+    has one: without it every reader process that imports matplotlib scans the system's fonts again."""
+    import matplotlib
+    from matplotlib import font_manager  # noqa: F401  (writes the list to the cache folder if it is not there)
+
+    config_dir.mkdir()
+    config_dir.chmod(0o777)
+    for cached in Path(matplotlib.get_cachedir()).glob("fontlist-*.json"):
+        shutil.copy(cached, config_dir / cached.name)
+        (config_dir / cached.name).chmod(0o666)
+
+
 @pytest.fixture
 def read_only_run(toy_main):
     """A finished toy run in a folder the reader cannot write, and a folder it can."""
@@ -58,6 +71,7 @@ def read_only_run(toy_main):
         writable = base / "out"
         writable.mkdir()
         writable.chmod(0o777)
+        _give_font_cache(writable / ".matplotlib")
         for path in [base, *base.rglob("*")]:
             if path == writable or writable in path.parents:
                 continue

@@ -7,6 +7,8 @@ shipped courses at the shipped 0.5 m resolution. The kernel also runs with the J
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import os
 import subprocess
@@ -121,15 +123,19 @@ print(json.dumps([result.events.autocross.time_s, result.events.endurance.energy
 
 
 def test_kernel_runs_with_the_jit_disabled():
-    """NUMBA_DISABLE_JIT=1 (debugging) runs the same kernel code as Python, with the same results."""
-    def run(kernel: bool, disable: str) -> list[float]:
-        env = {**os.environ, "NUMBA_DISABLE_JIT": disable}
-        done = subprocess.run([sys.executable, "-c", SHORT_RUN.format(kernel=kernel)], env=env, capture_output=True,
-                              text=True, timeout=300)
-        assert done.returncode == 0, done.stderr
-        return json.loads(done.stdout.strip().splitlines()[-1])
+    """NUMBA_DISABLE_JIT=1 (debugging) runs the same kernel code as Python, with the same results.
 
-    interpreted, reference = run(True, "1"), run(False, "0")
+    Only the interpreted kernel needs a process of its own (numba reads the variable at import); the
+    numpy reference it is compared with runs the same script here, where numba plays no part."""
+    env = {**os.environ, "NUMBA_DISABLE_JIT": "1"}
+    done = subprocess.run([sys.executable, "-c", SHORT_RUN.format(kernel=True)], env=env, capture_output=True,
+                          text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    interpreted = json.loads(done.stdout.strip().splitlines()[-1])
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        exec(SHORT_RUN.format(kernel=False), {})
+    reference = json.loads(printed.getvalue().strip().splitlines()[-1])
     assert interpreted == pytest.approx(reference, rel=RELATIVE)
 
 
