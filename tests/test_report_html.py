@@ -1,4 +1,5 @@
-"""report.html: every table and figure of report.md, self-contained; figures in every format asked for."""
+"""`evmdo report` of a recorded run: its sections, and report.html with every table and figure of report.md,
+self-contained; figures in every format asked for."""
 
 from pathlib import Path
 
@@ -13,7 +14,23 @@ from evmdo_test_support.report_pages import markdown_census, page_census, toy_re
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory) -> Path:
-    return toy_report(tmp_path_factory.mktemp("run"), formats=("png", "svg", "pdf"))
+    """The toy study (budget 40) and its report in every format, for the tests that read them."""
+    return toy_report(tmp_path_factory.mktemp("run"), formats=("png", "svg", "pdf"), budget=40)
+
+
+def test_report_of_a_run(report):
+    text = report.read_text()
+    for heading in ("Scores, baseline against optimum", "Optimal variables", "Subsystem designs",
+                    "Lap outputs and energy", "Speed differences", "Active bounds"):
+        assert heading in text
+    assert "## Against" not in text  # the study names no reference: the core knows no published results
+    assert "`power_W`" in text and "lower bound" in text  # the efficiency gain drives power to its bound
+    margins = text.split("## Margins")[1].split("##")[0]
+    assert "(1 out of margin at the optimum)" in margins
+    row = next(line for line in margins.splitlines() if "`ratio_headroom`" in line)
+    assert row.count("OUT OF MARGIN") == 1 and "| 5 |" in row  # baseline keeps it, the optimum does not
+    for figure in ("convergence.png", "scores.png", "speed_difference_acceleration.png"):
+        assert (report.parent / figure).stat().st_size > 1000
 
 
 def test_the_page_holds_every_table_and_figure_of_the_markdown(report):
@@ -109,21 +126,6 @@ def test_a_run_modules_provenance_is_shown_as_tables(tmp_path, monkeypatch):
     assert "| numpy | libraries | 2.4.6 |" in section and "| subsystems.gear | plugin in use | 0.1.0 |" in section
     assert "| shipped | `lapsim:tire` | tire.yaml | cdcdcdcdcdcdcdcd | 900 |" in section
     assert "| a | killed |" in section
-
-
-def test_a_sweep_gets_a_page_linking_its_members_pages(tmp_path):
-    from evmdo.study.config import load_study
-    from evmdo.study.report import write_report
-    from evmdo.study.runner import run_study
-    from evmdo_test_support.report_pages import STUDY, toy_manager
-
-    config, baseline = load_study(STUDY, ["budget=8"])
-    config = config.model_validate({**config.model_dump(), "sweep": {
-        "role": "gear", "designs": [{"ratio": 14.0}, {"ratio": 11.9}], "labels": ["r14", "r119"]}})
-    run_study(config, baseline, toy_manager(), tmp_path, progress=False, workers=1)
-    page = write_report(tmp_path, toy_manager()).with_suffix(".html").read_text()
-    assert page_census(page).tables == 3
-    assert 'href="r14/report.html"' in page and (tmp_path / "r14" / "report.html").is_file()
 
 
 def test_an_unreadable_provenance_falls_back_to_the_runs_record(tmp_path, monkeypatch):

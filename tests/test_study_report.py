@@ -10,6 +10,7 @@ from evmdo.study.report import write_report
 from evmdo.study.runner import run_study
 from evmdo.testing import blocked_plugin_manager
 from evmdo_test_support import toy_vehicle
+from evmdo_test_support.report_pages import page_census
 
 STUDY = Path(__file__).parent / "data" / "toy_study.yaml"
 REFERENCE = STUDY.parent / "toy_reference.yaml"  # --set paths are relative to the working directory
@@ -20,31 +21,28 @@ def manager():
     return blocked_plugin_manager(toy_vehicle)
 
 
-def test_report_of_a_run(manager, tmp_path):
-    config, baseline = load_study(STUDY, ["budget=40"])
-    run_study(config, baseline, manager, tmp_path, progress=False)
-    text = write_report(tmp_path, manager).read_text()
-    for heading in ("Scores, baseline against optimum", "Optimal variables", "Subsystem designs",
-                    "Lap outputs and energy", "Speed differences", "Active bounds"):
-        assert heading in text
-    assert "## Against" not in text  # the study names no reference: the core knows no published results
-    assert "`power_W`" in text and "lower bound" in text  # the efficiency gain drives power to its bound
-    margins = text.split("## Margins")[1].split("##")[0]
-    assert "(1 out of margin at the optimum)" in margins
-    row = next(line for line in margins.splitlines() if "`ratio_headroom`" in line)
-    assert row.count("OUT OF MARGIN") == 1 and "| 5 |" in row  # baseline keeps it, the optimum does not
-    for figure in ("convergence.png", "scores.png", "speed_difference_acceleration.png"):
-        assert (tmp_path / figure).stat().st_size > 1000
-
-
-def test_report_of_a_sweep_ranks_its_members(manager, tmp_path):
+@pytest.fixture(scope="module")
+def sweep_report(tmp_path_factory) -> Path:
+    """A recorded two-member sweep and its report (report.md and report.html, each member's beside), for the tests
+    that read it."""
+    run = tmp_path_factory.mktemp("sweep")
     config, baseline = load_study(STUDY, ["budget=15"])
     config = config.model_validate({**config.model_dump(), "sweep": {
         "role": "gear", "designs": [{"ratio": 14.0}, {"ratio": 11.9}], "labels": ["r14", "r119"]}})
-    run_study(config, baseline, manager, tmp_path, progress=False, workers=1)
-    text = write_report(tmp_path, manager).read_text()
+    run_study(config, baseline, blocked_plugin_manager(toy_vehicle), run, progress=False, workers=1)
+    return write_report(run, blocked_plugin_manager(toy_vehicle))
+
+
+def test_report_of_a_sweep_ranks_its_members(sweep_report):
+    text = sweep_report.read_text()
     assert text.index("| r119 |") < text.index("| r14 |")  # 11.9 is the better ratio
-    assert (tmp_path / "r14" / "report.md").is_file()
+    assert (sweep_report.parent / "r14" / "report.md").is_file()
+
+
+def test_a_sweep_gets_a_page_linking_its_members_pages(sweep_report):
+    page = sweep_report.with_suffix(".html").read_text()
+    assert page_census(page).tables == 3
+    assert 'href="r14/report.html"' in page and (sweep_report.parent / "r14" / "report.html").is_file()
 
 
 def test_report_of_an_empty_folder_is_an_input_error(manager, tmp_path):
