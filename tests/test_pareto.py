@@ -2,6 +2,7 @@
 
 import json
 import math
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -99,11 +100,19 @@ def test_a_toy_pareto_study_finds_its_analytic_front_and_reports_the_knee(manage
     json.dumps(data)
 
 
-def test_the_report_of_a_pareto_study_has_its_front(manager, tmp_path):
-    from evmdo.study.report import write_report
+@pytest.fixture(scope="module")
+def recorded_40(tmp_path_factory) -> Path:
+    """The toy Pareto study recorded at budget 40, for the tests that read it (a test that resumes it
+    resumes a copy)."""
+    run = tmp_path_factory.mktemp("pareto") / "run"
     config, baseline = load_study(TOY_PARETO, ["budget=40"])
-    run_study(config, baseline, manager, tmp_path / "run", progress=False)
-    text = write_report(tmp_path / "run", manager, tmp_path / "report").read_text()
+    run_study(config, baseline, blocked_plugin_manager(toy_vehicle), run, progress=False)
+    return run
+
+
+def test_the_report_of_a_pareto_study_has_its_front(manager, recorded_40, tmp_path):
+    from evmdo.study.report import write_report
+    text = write_report(recorded_40, manager, tmp_path / "report").read_text()
     assert "## Pareto front" in text and "knee #" in text and (tmp_path / "report" / "pareto.png").is_file()
 
 
@@ -125,10 +134,9 @@ def test_an_objective_nobody_provides_is_one_line_naming_file_key_and_value(mana
     assert not (tmp_path / "run").exists()
 
 
-def test_a_resumed_pareto_study_replays_its_records_and_goes_on(manager, tmp_path):
-    config, baseline = load_study(TOY_PARETO, ["budget=40"])
-    run_study(config, baseline, manager, tmp_path / "run", progress=False)
-    longer, _ = load_study(TOY_PARETO, ["budget=80"])
+def test_a_resumed_pareto_study_replays_its_records_and_goes_on(manager, recorded_40, tmp_path):
+    shutil.copytree(recorded_40, tmp_path / "run")
+    longer, baseline = load_study(TOY_PARETO, ["budget=80"])
     resumed = run_study(longer, baseline, manager, tmp_path / "run", progress=False, resume=True)
     fresh = run_study(longer, baseline, manager, tmp_path / "fresh", progress=False)
     assert resumed.replayed == 40 and resumed.evaluations == 80
