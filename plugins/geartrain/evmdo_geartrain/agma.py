@@ -12,7 +12,6 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy.interpolate import RegularGridInterpolator
 
 from .data import packaged_csv, packaged_json
 
@@ -34,6 +33,8 @@ def _bending_geometry_lookup() -> np.ndarray:
     extrapolated the same way below 21 teeth; counts above 135 are clamped to 135 (on lookup,
     so the grid stops there).
     """
+    from scipy.interpolate import RegularGridInterpolator  # here: 0.3-0.5 s that listing or parsing plugins does not need
+
     table = packaged_csv(J_TABLE)
     counts = np.unique(table["pinion_teeth"])
     grid = np.empty((counts.size, counts.size))

@@ -14,7 +14,6 @@ import math
 from typing import Any
 
 import numpy as np
-from scipy.interpolate import splev, splprep
 
 from .track import Track
 
@@ -37,6 +36,8 @@ def fit_centreline_spline(x_m: np.ndarray, y_m: np.ndarray, closed: bool, smooth
     ``smoothing_m`` is the RMS distance the spline may pass from the points
     (scipy's ``s = n * smoothing_m**2``); 0 interpolates.
     """
+    from scipy.interpolate import splprep  # here: a study's courses are segments already, and scipy.interpolate is 0.5 s
+
     if closed:  # splprep's periodic mode expects the first point repeated at the end
         x_m, y_m = np.append(x_m, x_m[0]), np.append(y_m, y_m[0])
     chord_m = np.concatenate(([0.0], np.cumsum(np.hypot(np.diff(x_m), np.diff(y_m)))))
@@ -46,6 +47,8 @@ def fit_centreline_spline(x_m: np.ndarray, y_m: np.ndarray, closed: bool, smooth
 
 def arc_length_and_heading(tck, parameter_end: float, count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Arc length, unwrapped heading and parameter at ``count`` dense spline points."""
+    from scipy.interpolate import splev
+
     parameter = np.linspace(0.0, parameter_end, count)
     dx, dy = splev(parameter, tck, der=1)
     speed = np.hypot(dx, dy)
@@ -71,6 +74,8 @@ def track_from_centreline(x_m: np.ndarray, y_m: np.ndarray, *, name: str, closed
         turns = round((heading_rad[-1] - heading_rad[0]) / (2.0 * math.pi))
         node_heading[-1] = node_heading[0] + 2.0 * math.pi * turns
     segment_m = np.diff(nodes_m)
+    from scipy.interpolate import splev
+
     start_x, start_y = splev(0.0, tck)
     return Track(name=name, segment_length_m=segment_m, curvature_1pm=np.diff(node_heading) / segment_m,
                  closed=closed, origin_m=(float(start_x), float(start_y)),

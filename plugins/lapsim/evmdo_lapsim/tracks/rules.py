@@ -15,7 +15,6 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from scipy.spatial import cKDTree
 
 from .layout import Element
 from .track import Track
@@ -149,6 +148,8 @@ def check_open_ends(track: Track, rules: dict) -> list[str]:
 
 def check_self_clearance(track: Track, rules: dict, step_m: float = 1.0) -> list[str]:
     """Parts of the course far apart along it keep clear of each other (no crossing, room for cones)."""
+    from scipy.spatial import cKDTree  # here: only a designed course is checked, not every course a study loads
+
     coarse = track.resampled(step_m)
     x, y = coarse.centreline()
     along = coarse.node_distance_m
