@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from ..cli.format import change, quantity
+from ..cli.report_ahead import ReportAhead
 from ..cli.util import sourced, table
 from ..competition import track_overrides
 from ..errors import InputError
@@ -100,30 +101,30 @@ def run_study_command(args: argparse.Namespace, manager: EvmdoPluginManager):
         from .dask_executor import probe
         probe(args.scheduler, config.scheduler_timeout_s)
     study_file = str(args.study_file)
-
-    def run(run_dir: Path):
-        return sourced(study_file, lambda: run_study(config, baseline, manager, run_dir, resume=args.resume,
-                                                     force=args.force, workers=args.workers, scheduler=args.scheduler,
-                                                     progress=not args.no_progress, source=study_file,
-                                                     overwrite=args.overwrite, overrides=_overrides(args)))
-    if args.resume:
-        run_dir = _run_dir_to_resume(args, config.name)
-        outcome = run(run_dir)
-    elif args.run_dir is not None:
-        run_dir = Path(args.run_dir)
-        outcome = run(run_dir)
-    else:
-        with new_run_dir(study_root(config.name)) as run_dir:
+    with ReportAhead(manager, enabled=args.report and args.scheduler is None) as ahead:
+        def run(run_dir: Path):
+            return sourced(study_file, lambda: run_study(config, baseline, manager, run_dir, resume=args.resume,
+                                                         force=args.force, workers=args.workers, scheduler=args.scheduler,
+                                                         progress=not args.no_progress, source=study_file,
+                                                         overwrite=args.overwrite, overrides=_overrides(args),
+                                                         before_workers=ahead.start))
+        if args.resume:
+            run_dir = _run_dir_to_resume(args, config.name)
             outcome = run(run_dir)
-    result = outcome.as_json()
-    if outcome.already_finished:
-        print(f"evmdo: {run_dir} already finished ({outcome.stop_reason}); nothing to do: the recorded result follows "
-              "(pass a larger --budget to continue it)", file=sys.stderr)
-    if args.report:
-        from .report import write_report
-        report = write_report(run_dir, manager, formats=formats)
-        result["report"] = str(report)
-        result["report_html"] = str(report.with_suffix(".html"))
+        elif args.run_dir is not None:
+            run_dir = Path(args.run_dir)
+            outcome = run(run_dir)
+        else:
+            with new_run_dir(study_root(config.name)) as run_dir:
+                outcome = run(run_dir)
+        result = outcome.as_json()
+        if outcome.already_finished:
+            print(f"evmdo: {run_dir} already finished ({outcome.stop_reason}); nothing to do: the recorded result follows "
+                  "(pass a larger --budget to continue it)", file=sys.stderr)
+        if args.report:
+            report = ahead.write(run_dir, formats)
+            result["report"] = str(report)
+            result["report_html"] = str(report.with_suffix(".html"))
     if outcome.failed_members:
         print(f"evmdo: warning: {len(outcome.failed_members)} member studies failed: "
               + "; ".join(f"{k}: {v}" for k, v in outcome.failed_members.items())[:300], file=sys.stderr)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import signal
+from collections.abc import Callable
 from pathlib import Path
 
 from ..atc import SystemEvaluation
@@ -84,10 +85,13 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
                resume: bool = False, force: bool = False, workers: int | None = None, scheduler: str | None = None,
                progress: bool = True, fixed: dict[str, dict] | None = None, source: str | None = None,
                overwrite: bool = False, overrides: dict | None = None,
-               scored_baseline: tuple[dict, CompetitionResult] | None = None, in_process: bool = False) -> StudyOutcome:
+               scored_baseline: tuple[dict, CompetitionResult] | None = None, in_process: bool = False,
+               before_workers: Callable[[], None] | None = None) -> StudyOutcome:
     """Run one study (no sweep) into ``run_dir``; ``overrides`` (the command line's) go into its provenance;
     ``scored_baseline`` is :func:`evaluate_baseline`'s summary and result when the caller has them (a sweep's members);
-    ``in_process`` evaluates in this process (:mod:`evmdo.study.inline`: a sweep's member, isolated as a whole)."""
+    ``in_process`` evaluates in this process (:mod:`evmdo.study.inline`: a sweep's member, isolated as a whole);
+    ``before_workers`` is called once the baseline is scored, before any worker starts (the study command
+    forks its report's process there, with every model loaded)."""
     session = Session.start(overrides)
     run_dir = Path(run_dir)
     simulator = manager.simulator(config.simulator)
@@ -100,6 +104,8 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
         if done is not None:  # nothing left to do: the recorded result, not a replay
             return done
     baseline, baseline_result = scored_baseline or evaluate_baseline(config, baseline_path, manager, with_result=True)
+    if before_workers is not None:
+        before_workers()
     start = coupling_start(config, baseline_result)
     coordinator = build_problem(config, manager, fixed, start, source)
     if config.objectives is not None:  # an objective no plugin or simulator provides stops here
@@ -199,12 +205,14 @@ def _search_parameters(config: StudyConfig) -> list[str]:
 def run_study(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginManager, run_dir: Path, *,
               resume: bool = False, force: bool = False, workers: int | None = None, scheduler: str | None = None,
               progress: bool = True, source: str | None = None, overwrite: bool = False,
-              overrides: dict | None = None) -> StudyOutcome:
-    """Run a study; a sweep runs one member study per fixed design, in parallel across workers."""
+              overrides: dict | None = None, before_workers: Callable[[], None] | None = None) -> StudyOutcome:
+    """Run a study; a sweep runs one member study per fixed design, in parallel across workers
+    (``before_workers``: see :func:`run_single`; a sweep does not call it)."""
     if config.sweep is not None:
         from .sweep import run_sweep
         return run_sweep(config, baseline_path, manager, Path(run_dir), resume=resume, force=force,
                          workers=_workers(workers, config), scheduler=scheduler, source=source, overwrite=overwrite,
                          overrides=overrides)
     return run_single(config, baseline_path, manager, run_dir, resume=resume, force=force, workers=workers,
-                      scheduler=scheduler, progress=progress, source=source, overwrite=overwrite, overrides=overrides)
+                      scheduler=scheduler, progress=progress, source=source, overwrite=overwrite, overrides=overrides,
+                      before_workers=before_workers)
