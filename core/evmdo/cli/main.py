@@ -9,10 +9,12 @@ prints one line and exits with code 1 (``--debug`` shows its traceback); Ctrl-C 
 
 from __future__ import annotations
 
+import atexit
 import json
 import os
 import sqlite3
 import sys
+import threading
 import traceback
 import warnings
 from collections.abc import Sequence
@@ -115,5 +117,25 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_INTERNAL
 
 
+def console() -> None:
+    """The ``evmdo`` executable: :func:`main`, then the process ends without the interpreter's teardown.
+
+    Tearing down a study's process (freeing numba's, scipy's and every model's objects, module by
+    module) cost 0.2-0.4 s of CPU after the last line was printed. The exit handlers still run
+    (``atexit``: multiprocessing's children, logging, temporary directories) and the standard streams
+    are flushed; a process with another thread still running exits the ordinary way, which waits for it.
+    """
+    code = main()
+    if threading.active_count() > 1:
+        sys.exit(code)
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe (`| head`) or stream: nothing more can reach it
+            pass
+    os._exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    console()
