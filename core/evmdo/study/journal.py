@@ -31,6 +31,7 @@ from collections.abc import Sequence
 
 from ..atc import SystemEvaluation
 from ..lifeline import FreezeSchedule
+from .encoded import EncodedEvaluation, encode
 from .parallel import Failure
 from .recorder import POISON_RUNS, Recorder, point_key
 
@@ -52,15 +53,18 @@ class RunJournal:
         self._recorded = recorder.recorded()
         self._inflight = recorder.inflight()  # what earlier runs had in flight; this run marks a block at once
         self._pending: list[list[float]] = []  # the block's new points, in the order the search will evaluate them
-        self._best: tuple[str, SystemEvaluation] | None = None  # point key and evaluation of the best feasible one
+        self._best: tuple[str, EncodedEvaluation] | None = None  # point key and evaluation of the best feasible one
         self._heap = FreezeSchedule()
-        self._unwritten: list[tuple[list[float], SystemEvaluation]] = []  # finished, not yet written (see flush)
+        self._unwritten: list[tuple[str, list[float], EncodedEvaluation]] = []  # finished, not yet written (see flush)
+        self._pending_keys: list[str] = []  # the pending points' keys, computed once
         self.write_at_once = write_at_once  # evaluations in this process (a sweep's member): each row as it finishes
 
-    def _finish(self, point: Sequence[float], evaluation: SystemEvaluation) -> None:
+    def _finish(self, point: Sequence[float], evaluation: SystemEvaluation | EncodedEvaluation,
+                key: str | None = None) -> None:
         """What the search learns now; the row is written by :meth:`flush`."""
-        key = point_key(list(point))
-        self._unwritten.append((list(point), evaluation))
+        key = key or point_key(list(point))
+        evaluation = encode(evaluation)  # one from a worker is already; one made here keeps itself along
+        self._unwritten.append((key, list(point), evaluation))
         result = self.coordinator.blackbox_result(evaluation)
         self._recorded[key] = (None, [], "") if result is None else (result[0], result[1], None)
         if result is not None and all(c <= 0 for c in result[1]) and isinstance(result[0], float):
@@ -72,17 +76,22 @@ class RunJournal:
             self.flush()
 
     def flush(self) -> None:
-        """Write the evaluations that finished since the last flush, in the order they finished."""
-        while self._unwritten:
-            point, evaluation = self._unwritten[0]
-            self.recorder.record(point, evaluation, self.coordinator.constraint_names)
-            del self._unwritten[0]  # only once written: a failed write stops the run with it still pending
-            self.bar.update(self.task, advance=1, best=f"{self.best_score:.2f}" if self.best_score > -math.inf else "-")
+        """Write the evaluations that finished since the last flush, in the order they finished, in one transaction."""
+        if not self._unwritten:
+            return
+        unwritten = self._unwritten
+        # only once written are they taken off: a failed write stops the run with them still pending
+        self.recorder.record_many([(point, evaluation) for _, point, evaluation in unwritten],
+                                  self.coordinator.constraint_names, keys=[key for key, _, _ in unwritten])
+        self._unwritten = []
+        best = f"{self.best_score:.2f}" if self.best_score > -math.inf else "-"
+        self.bar.update(self.task, advance=len(unwritten), best=best)
+        for _ in unwritten:
             self._heap.item_done()
 
     def evaluation(self, point: str) -> SystemEvaluation | None:
         """This session's evaluation of the recorded point ``point`` (a row's ``point``), if it is the best one kept."""
-        return self._best[1] if self._best is not None and self._best[0] == point else None
+        return self._best[1].evaluation if self._best is not None and self._best[0] == point else None
 
     def close(self) -> None:
         """The run is over: the frozen heap goes back to the collector (this process may go on, e.g. a test's)."""
@@ -99,18 +108,21 @@ class RunJournal:
             return True, (None if error is not None else (objective, constraints))
         if key in self.probes:  # the start point, evaluated before the run existed
             evaluation = self.probes.pop(key)
-            self._finish(point, evaluation)
+            self._finish(point, evaluation, key)
             return True, self.coordinator.blackbox_result(evaluation)
         runs = self._inflight.get(key, 0)
         if runs >= POISON_RUNS:  # it was being evaluated each time a run died: never again
-            self._finish(point, failed_evaluation(self.coordinator, point, f"in flight when {runs} runs died; not retried"))
+            self._finish(point, failed_evaluation(self.coordinator, point, f"in flight when {runs} runs died; not retried"),
+                         key)
             return True, None
         self._pending.append(list(point))
+        self._pending_keys.append(key)
         return False, None
 
     def evaluate(self, xs: list[dict]) -> list[SystemEvaluation]:
         """The search's ``evaluate_batch``: the pending points, isolated, each recorded as it finishes."""
         points, self._pending = self._pending[:len(xs)], self._pending[len(xs):]
+        keys, self._pending_keys = self._pending_keys[:len(xs)], self._pending_keys[len(xs):]
         if len(points) != len(xs):
             raise RuntimeError(f"the search evaluates {len(xs)} points but asked about {len(points)} new ones")
         self.recorder.start(points)  # in flight, in one write, before any of them runs
@@ -119,7 +131,7 @@ class RunJournal:
         def on_done(index: int, outcome) -> None:
             if isinstance(outcome, Failure):
                 outcome = failed_evaluation(self.coordinator, points[index], outcome.reason)
-            self._finish(points[index], outcome)
+            self._finish(points[index], outcome, keys[index])
             results[index] = outcome
         self.executor.map(xs, on_done)
         return results

@@ -17,11 +17,10 @@ import time
 from pathlib import Path
 from typing import Any
 
-from pydantic_core import to_json
-
 from ..atc import SystemEvaluation
 from ..errors import InputError, RunError
 from ..runs.schema import migrate, migrated_copy
+from .encoded import EncodedEvaluation, encode
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS evaluations (
@@ -51,14 +50,18 @@ def point_key(point: list[float]) -> str:
     return json.dumps([float(v) for v in point])
 
 
-def row_json(value: Any) -> str:
-    """``value`` (dicts, lists, numbers, strings: a model's ``model_dump``) as the JSON text of a row's column.
+INSERT_ROW = ("INSERT OR IGNORE INTO evaluations (point, x, targets, responses, events, objective, constraints, feasible,"
+              " score, wall_s, error, created, objectives) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
 
-    pydantic-core's encoder, not ``json.dumps``: the same value read back (``json.loads``),
-    infinities and NaN included, at a sixth to an eighth of the encoding cost (0.012 against
-    0.072 ms for a study's responses); the text is compact and not ASCII-escaped.
-    """
-    return to_json(value, inf_nan_mode="constants").decode()
+
+def _row(key: str, evaluation: EncodedEvaluation, constraint_names: list[str], created: float) -> tuple:
+    failed = bool(evaluation.error)
+    return (key, evaluation.x_json, evaluation.targets_json, evaluation.responses_json, evaluation.events_json,
+            None if failed else evaluation.objective,
+            json.dumps([evaluation.constraints.get(n, 0.0) for n in constraint_names]),
+            int(evaluation.feasible), None if failed else -evaluation.objective,
+            evaluation.wall_time_s, evaluation.error, created,
+            json.dumps(evaluation.objectives) if evaluation.objectives is not None and not failed else None)
 
 
 def _unreadable(path: Path, error: Exception | str) -> RunError:
@@ -154,24 +157,31 @@ class Recorder:
         except ValueError as error:
             raise _unreadable(self.path, f"meta '{key}': {error}") from None
 
-    def record(self, point: list[float], evaluation: SystemEvaluation, constraint_names: list[str]) -> None:
-        details = evaluation.details
-        feasible = evaluation.feasible
-        key = point_key(point)
-        self._write(
-            "INSERT OR IGNORE INTO evaluations (point, x, targets, responses, events, objective, constraints, feasible,"
-            " score, wall_s, error, created, objectives) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-            (key, json.dumps(evaluation.x, default=str),
-             row_json({k: t.model_dump(mode="json") for k, t in evaluation.targets.items()}),
-             row_json({k: r.model_dump(mode="json") for k, r in evaluation.responses.items()}),
-             row_json(details.model_dump(exclude={"traces", "energy_per_lap_Wh"})) if details is not None else None,
-             None if evaluation.error else evaluation.objective,
-             json.dumps([evaluation.constraints.get(n, 0.0) for n in constraint_names]),
-             int(feasible), None if evaluation.error else -evaluation.objective,
-             evaluation.wall_time_s, evaluation.error, time.time(),
-             json.dumps(evaluation.objectives) if evaluation.objectives is not None and not evaluation.error else None),
-        )
-        self._write("DELETE FROM inflight WHERE point = ?", (key,))
+    def record(self, point: list[float], evaluation: SystemEvaluation | EncodedEvaluation,
+               constraint_names: list[str]) -> None:
+        self.record_many([(point, evaluation)], constraint_names)
+
+    def record_many(self, finished: list[tuple[list[float], SystemEvaluation | EncodedEvaluation]],
+                    constraint_names: list[str], keys: list[str] | None = None) -> None:
+        """Write ``finished`` (point, evaluation) rows, in order, and take them off the in-flight list: in one
+        transaction (one commit for a block, not two per row), so a failed write records none of them."""
+        keys = keys or [point_key(point) for point, _ in finished]
+        created = time.time()
+        rows = [_row(key, encode(evaluation, keep=False), constraint_names, created)
+                for key, (_, evaluation) in zip(keys, finished)]
+        try:
+            self._db.execute("BEGIN")
+            try:
+                self._db.executemany(INSERT_ROW, rows)
+                self._db.executemany("DELETE FROM inflight WHERE point = ?", [(key,) for key in keys])
+                self._db.execute("COMMIT")
+            except BaseException:
+                if self._db.in_transaction:  # (SQLite may have rolled back already, e.g. on a full disk)
+                    self._db.execute("ROLLBACK")
+                raise
+        except sqlite3.Error as error:  # a full disk, a vanished directory: stop, keep what is recorded
+            raise RunError(f"{self.path}: cannot record ({error}); what finished before is kept: "
+                           "resume with --resume once the disk is fixed") from None
 
     def clear_inflight(self) -> None:
         """Forget what was in flight (the run stops of its own accord: nothing running killed it)."""

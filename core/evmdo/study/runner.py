@@ -24,6 +24,7 @@ from ..plugins import EvmdoPluginManager
 from ..runs.capture import Session, collect
 from ..runs.layout import remove_run
 from .config import StudyConfig
+from .encoded import EncodingEvaluator
 from .fingerprint import plugin_versions, study_fingerprint
 from .inline import InlineExecutor
 from .journal import RunJournal, failed_evaluation
@@ -114,7 +115,8 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
     if in_process and not scheduler:
         executor = InlineExecutor(coordinator.evaluate, timeout_s=config.evaluation_timeout_s)
     else:
-        executor = make_executor(coordinator.evaluate, _workers(workers, config), scheduler,
+        # a worker answers with the row's columns encoded, not the evaluation's models (evmdo.study.encoded)
+        executor = make_executor(EncodingEvaluator(coordinator.evaluate), _workers(workers, config), scheduler,
                                  timeout_s=config.evaluation_timeout_s, scheduler_timeout_s=config.scheduler_timeout_s)
     recorder = None
     try:
