@@ -29,6 +29,14 @@ CHUNK = 1 << 20
 
 
 def sha256_of(path: Path) -> str:
+    """The file's SHA-256, read again only when its size or modification time changed (a sweep's 50
+    members record the same data files: the sweep hashes them once, before its members fork)."""
+    status = os.stat(path)
+    return _sha256(os.path.realpath(path), (status.st_ino, status.st_size, status.st_mtime_ns, status.st_ctime_ns))
+
+
+@functools.lru_cache(maxsize=4096)
+def _sha256(path: str, version: tuple[int, int, int, int]) -> str:
     digest = hashlib.sha256()
     with open(path, "rb") as handle:
         for block in iter(lambda: handle.read(CHUNK), b""):

@@ -59,13 +59,28 @@ def _workers(requested: int | None, config: StudyConfig) -> int:
     return requested or config.workers or os.cpu_count() or 1
 
 
+class _NoProgress:
+    """The progress bar of a run that shows none (a sweep's member): no rich import, nothing per row."""
+
+    def __enter__(self) -> _NoProgress:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        return None
+
+    def update(self, task, **fields) -> None:
+        return None
+
+
 def _progress(enabled: bool, total: int, name: str):
+    if not enabled:
+        return _NoProgress(), None
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
     progress = Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("best {task.fields[best]}"), TimeElapsedColumn(), TimeRemainingColumn(),
-                        console=Console(stderr=True), disable=not enabled, transient=False)
+                        console=Console(stderr=True), transient=False)
     task = progress.add_task(name, total=total, best="-")
     return progress, task
 

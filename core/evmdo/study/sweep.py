@@ -14,8 +14,11 @@ import math
 import time
 from pathlib import Path
 
+from ..cli.util import plugin_call
+from ..competition import competition_record
 from ..errors import InputError, Interrupted
 from ..plugins import EvmdoPluginManager
+from ..runs.capture import collect
 from ..runs.layout import evmdo_artefacts, remove_run
 from .config import StudyConfig
 from .fingerprint import plugin_versions
@@ -68,7 +71,12 @@ def run_sweep(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMana
     jobs = [(member_config.model_copy(update={"name": f"{config.name}-{label}"}), baseline_path, run_dir / label,
              resume, force, {sweep.role: design}, source, overwrite, overrides, baseline, in_process)
             for label, design in zip(labels, sweep.designs)]
-    plugin_versions(member_config, manager)  # its scan of the installed distributions, once for every forked member
+    # what every member's provenance reads (installed distributions, the data files' SHA-256), once for all
+    try:
+        collect(member_config, manager, study_file=source, baseline_path=baseline_path, overrides=overrides,
+                competition=_competition(member_config, manager), plugin_versions=plugin_versions(member_config, manager))
+    except Exception:  # only a warm-up: each member reports what stops it
+        pass
     executor = make_executor(functools.partial(_member, manager), workers, scheduler, timeout_s=None,
                              scheduler_timeout_s=config.scheduler_timeout_s, stop_grace_s=MEMBER_STOP_GRACE_S,
                              max_chunk=1)  # a member is long: an idle worker takes the next one
@@ -97,6 +105,12 @@ def run_sweep(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMana
                         sum(m.failed_evaluations for m in members), wall,
                         sum(m.replayed for m in members), "sweep finished", members=ranked, failed_members=failed,
                         already_finished=already_finished)
+
+
+def _competition(config: StudyConfig, manager: EvmdoPluginManager) -> dict:
+    simulator = manager.simulator(config.simulator)
+    track_files = plugin_call(f"simulator '{simulator.name}'", simulator.competition_files, config.competition)
+    return competition_record(config.competition, track_files)
 
 
 def _recorded_wall(run_dir: Path) -> float | None:
