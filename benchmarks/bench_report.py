@@ -3,14 +3,15 @@
     python benchmarks/bench_report.py RUN_DIR [--repeats 5] [--against TREE]
 
 ``RUN_DIR`` is a finished study's run (e.g. ``evmdo study examples/studies/all_events_battery2.yaml
---run-dir /tmp/run``). Each repeat runs in a fresh process and writes the whole report three times,
+--run-dir /tmp/run``). Each repeat runs in a fresh process and writes the whole report four times,
 each into a new folder: first as ``evmdo study --report`` does after a study (the simulator loaded,
-the report's modules not yet imported), then warm, as a sweep's member reports after the first
-(wall, and CPU with the forked child's), then serially in the same process (no fork), timing the CPU
-of every section and figure function. Prints medians. With ``--against TREE`` (a checkout of
-another commit, e.g. ``git worktree add --detach /tmp/main main``) the same repeats alternate with
-``TREE``'s core and lap simulator, in the
-same invocation, and the table gains the ratio.
+the report's modules not yet imported); then warm, with its forked figure child (wall, and CPU with
+the child's); then as a sweep writes a member's report (in a process that has written one, and
+without a figure child where the tree's ``write_run_report`` takes ``fork=False``); then serially
+in the same process, timing the CPU of every section and figure function. Prints medians. With
+``--against TREE`` (a checkout of another commit, e.g. ``git worktree add --detach /tmp/main main``)
+the same repeats alternate with ``TREE``'s core and lap simulator, in the same invocation, and the
+table gains the ratio.
 """
 
 from __future__ import annotations
@@ -52,6 +53,14 @@ start, cpu_start, children_start = time.perf_counter(), time.process_time(), chi
 write_report(run, manager, Path(tempfile.mkdtemp()))
 seconds["report, wall (forked child)"] = time.perf_counter() - start
 seconds["report, CPU (with its child)"] = time.process_time() - cpu_start + children_cpu() - children_start
+# a sweep's member report: written in a process that has written one, as the sweep writes it (a tree
+# whose write_run_report has no ``fork`` keyword forks its figure child there too)
+import inspect
+member = ({"fork": False} if "fork" in inspect.signature(report_run.write_run_report).parameters else {})
+start, cpu_start, children_start = time.perf_counter(), time.process_time(), children_cpu()
+report_run.write_run_report(run, manager, Path(tempfile.mkdtemp()), **member)
+seconds["sweep member report, wall"] = time.perf_counter() - start
+seconds["sweep member report, CPU (with any child)"] = time.process_time() - cpu_start + children_cpu() - children_start
 
 cpu = defaultdict(float)
 def timed(module, name, key):

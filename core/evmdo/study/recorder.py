@@ -219,6 +219,12 @@ class Recorder:
             out.append(item)
         return out
 
+    def scores(self) -> list[dict[str, Any]]:
+        """``score`` and ``feasible`` of every recorded evaluation, in order: what a convergence plot reads,
+        without parsing each row's JSON columns (most of :meth:`rows`' time on a long run)."""
+        cursor = self._db.execute("SELECT score, feasible FROM evaluations ORDER BY id")
+        return [{"score": score, "feasible": feasible} for score, feasible in cursor]
+
     def failures(self) -> list[dict[str, Any]]:
         """Every failed evaluation: its id, its variables and why it failed."""
         return [{"id": r["id"], "x": r["x"], "error": r["error"]} for r in self.rows("WHERE error IS NOT NULL")]

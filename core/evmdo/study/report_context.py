@@ -38,6 +38,7 @@ class ReportContext:
     html_blocks: list[str] = field(default_factory=list)  # HTML report.html puts in place of the interactive section's paragraph
     _simulated: tuple[Any, Any, Any] | None = None
     _rows: list[dict[str, Any]] | None = None
+    _scores: list[dict[str, Any]] | None = None
 
     @property
     def rows(self) -> list[dict[str, Any]]:
@@ -50,6 +51,16 @@ class ReportContext:
     @rows.setter
     def rows(self, rows: list[dict[str, Any]]) -> None:
         self._rows = rows
+
+    @property
+    def scores(self) -> list[dict[str, Any]]:
+        """``score`` and ``feasible`` of every recorded evaluation, in order (the rows' when they are
+        parsed already, else read alone: a tenth of the rows' time)."""
+        if self._rows is not None:
+            return self._rows
+        if self._scores is None:
+            self._scores = self.recorder.scores()
+        return self._scores
 
     def _simulate(self) -> tuple[Any, Any, Any]:
         if self._simulated is None:

@@ -51,7 +51,9 @@ def _figure(data: list[dict[str, Any]], title: str, xaxis: str, yaxis: str) -> d
 
 
 def _convergence(context: ReportContext) -> dict[str, Any]:
-    scores = np.array([r["score"] if r["feasible"] and r["score"] is not None else np.nan for r in context.rows], float)
+    # ReportContext.scores, without parsing the rows; any other context (its rows) works too
+    rows = context.scores if hasattr(context, "scores") else context.rows
+    scores = np.array([r["score"] if r["feasible"] and r["score"] is not None else np.nan for r in rows], float)
     best = np.fmax.accumulate(np.nan_to_num(scores, nan=-np.inf)) if scores.size else scores
     evaluations = np.arange(1, scores.size + 1)
     data = [{"type": "scatter", "x": _array(evaluations), "y": _array(scores), "mode": "markers",

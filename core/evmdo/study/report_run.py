@@ -22,7 +22,7 @@ from .problem import VehicleAnalysis, baseline_assembly, build_problem
 from .recorder import Recorder
 from .report_context import SHOWN_FORMATS, ReportContext, report_formats
 from .report_html import write_html
-from .report_parallel import build_sections
+from .report_parallel import build_sections, frozen_heap
 from .report_sections import SECTIONS, optimum_figures_section
 from .report_status import run_status, writable_output
 
@@ -73,13 +73,18 @@ def _best_so_far(config: StudyConfig, recorder: Recorder, manager: EvmdoPluginMa
 
 
 def write_run_report(run_dir: Path, manager: EvmdoPluginManager, output: Path | None = None,
-                     formats: Sequence[str] = DEFAULT_FORMATS) -> Path:
+                     formats: Sequence[str] = DEFAULT_FORMATS, *, fork: bool = True) -> Path:
     """Write one recorded study's ``report.md``, ``report.html`` and figures (in ``formats``) into
-    ``output`` (default: ``run_dir``, which is only read); returns the Markdown file's path."""
+    ``output`` (default: ``run_dir``, which is only read); returns the Markdown file's path.
+
+    ``fork=False`` builds every section in this process, for a caller that already keeps every core
+    busy with reports (a sweep's member reports): a forked child there adds its start-up and
+    copied pages to each report without making the whole any sooner."""
     run_dir = Path(run_dir)
     recorder = Recorder(run_dir, read_only=True)
     try:
-        return _write(recorder, manager, writable_output(run_dir, output), report_formats(tuple(formats)))
+        with frozen_heap():
+            return _write(recorder, manager, writable_output(run_dir, output), report_formats(tuple(formats)), fork)
     finally:
         recorder.close()
 
@@ -101,7 +106,7 @@ def _formats_line(formats: tuple[str, ...]) -> str:
     return f"Every figure is also written beside this file as {', '.join(others)}." if others else ""
 
 
-def _write(recorder: Recorder, manager: EvmdoPluginManager, out: Path, formats: tuple[str, ...]) -> Path:
+def _write(recorder: Recorder, manager: EvmdoPluginManager, out: Path, formats: tuple[str, ...], fork: bool) -> Path:
     context = _context(recorder, manager, out, formats)
     config = context.config
     objective = (", ".join(f"{o.sense} {o.name}" for o in config.objectives) + " (Pareto front; the optimum below is "
@@ -109,7 +114,7 @@ def _write(recorder: Recorder, manager: EvmdoPluginManager, out: Path, formats: 
     parts = [f"# Study `{config.name}`", config.description,
              run_status(context.finished, context.total, context.failed) + " Objective: " + objective + ".",
              _competition_line(recorder.meta("competition")), _formats_line(formats)]
-    for blocks in build_sections(context, SECTIONS, in_child=[optimum_figures_section]):
+    for blocks in build_sections(context, SECTIONS, in_child=[optimum_figures_section] if fork else []):
         parts += blocks
     path = out / "report.md"
     path.write_text("\n\n".join(p for p in parts if p) + "\n")

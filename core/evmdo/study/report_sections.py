@@ -42,7 +42,7 @@ def convergence_section(context: ReportContext) -> list[str]:
     events = context.baseline.get("events", {})
     baseline_objective = (sum(weight * events[e]["score"] for e, weight in context.config.objective.items())
                           if all(e in events for e in context.config.objective) else None)
-    written = figures.convergence(context.rows, context.out, context.formats, title=f"Convergence: {context.config.name}",
+    written = figures.convergence(context.scores, context.out, context.formats, title=f"Convergence: {context.config.name}",
                                   baseline_objective=baseline_objective)
     return ["## Convergence", *context.figures(written)] + ([] if context.best else ["No feasible design was found."])
 

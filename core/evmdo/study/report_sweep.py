@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 from collections.abc import Sequence
@@ -36,12 +37,14 @@ def read_sweep(run_dir: Path) -> list[str]:
 
 def _member_reports(jobs: list[tuple[Path, Path | None]], manager: EvmdoPluginManager, formats: Sequence[str]) -> None:
     """Each member's report (run directory, output), on every core: one forked process per core, each writing
-    member reports one after the other (it pays matplotlib's imports and the simulator's trace kernel once).
+    member reports one after the other (it pays matplotlib's imports and the simulator's trace kernel once)
+    and each report whole in its process (every core is busy already: a report's own figure child would
+    only add its start-up and copied pages, about a fifth of a member report's CPU).
 
     A member whose report fails in its process is written again here, so its error surfaces as it would
     without the processes."""
-    def report(job: tuple[Path, Path | None]) -> Path:
-        return write_run_report(job[0], manager, job[1], formats)
+    def report(job: tuple[Path, Path | None], fork: bool = True) -> Path:
+        return write_run_report(job[0], manager, job[1], formats, fork=fork)
 
     processes = min(len(jobs), os.cpu_count() or 1)
     if processes < 2:
@@ -49,7 +52,7 @@ def _member_reports(jobs: list[tuple[Path, Path | None]], manager: EvmdoPluginMa
             report(job)
         return
     pyplot()  # imported once, before the fork
-    pool = IsolatedPool(report, processes, max_chunk=1)
+    pool = IsolatedPool(functools.partial(report, fork=False), processes, max_chunk=1)
     try:
         written = pool.map(jobs)
     finally:
