@@ -53,10 +53,11 @@ start, cpu_start, children_start = time.perf_counter(), time.process_time(), chi
 write_report(run, manager, Path(tempfile.mkdtemp()))
 seconds["report, wall (forked child)"] = time.perf_counter() - start
 seconds["report, CPU (with its child)"] = time.process_time() - cpu_start + children_cpu() - children_start
-# a sweep's member report: written in a process that has written one, as the sweep writes it (a tree
-# whose write_run_report has no ``fork`` keyword forks its figure child there too)
+# a sweep's member report: written as the sweep writes it, in a process that has written one that way
+# before it (a tree whose write_run_report has no ``fork`` keyword forks its figure child there too)
 import inspect
 member = ({"fork": False} if "fork" in inspect.signature(report_run.write_run_report).parameters else {})
+report_run.write_run_report(run, manager, Path(tempfile.mkdtemp()), **member)  # the member before it
 start, cpu_start, children_start = time.perf_counter(), time.process_time(), children_cpu()
 report_run.write_run_report(run, manager, Path(tempfile.mkdtemp()), **member)
 seconds["sweep member report, wall"] = time.perf_counter() - start

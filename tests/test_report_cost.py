@@ -131,3 +131,29 @@ def test_a_sweeps_member_reports_on_every_core_fork_no_figure_child(tmp_path, mo
     calls.clear()
     report_sweep._member_reports([(tmp_path / "alone", None)], toy_manager(), ("png",))
     assert calls == [(tmp_path / "alone", True)]  # one member: its figure child is the second core's work
+
+
+FIRST_FIGURES = r"""
+import sys
+from pathlib import Path
+from evmdo.study import figures
+rows = [{"score": 300.0 + i, "feasible": i % 3 != 0} for i in range(40)]
+out = Path(sys.argv[1])
+for name in ("first", "second"):
+    figures.convergence(rows, out / name, baseline_objective=310.0)
+from evmdo.plotting import RASTER_DPI, pyplot
+figure, axis = pyplot().subplots(figsize=(7, 4))
+print(figure.dpi == RASTER_DPI, axis.spines["top"].get_visible())
+"""
+
+
+def test_a_processs_first_figure_is_drawn_in_the_house_style(tmp_path):
+    """The drawing modules take pyplot from evmdo.plotting: the first figure of a process is the second's
+    file (before, it had the top and right spines the house style hides), laid out at the files' dpi."""
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, "-c", FIRST_FIGURES, str(tmp_path)], capture_output=True, text=True, check=True)
+    assert done.stdout.split() == ["True", "False"]
+    first, second = (tmp_path / name / "convergence.png" for name in ("first", "second"))
+    assert first.read_bytes() == second.read_bytes()

@@ -28,7 +28,8 @@ OPTIMUM_COLOUR = "#1f77b4"
 
 @cache
 def pyplot():
-    """matplotlib's pyplot on the file backend, with the house style; imported on first use.
+    """matplotlib's pyplot on the file backend, with the house style; imported on first use. Modules
+    that draw take pyplot from here, so that their first figure has the house style too.
 
     A command that draws nothing (a study without ``--report``, ``--version``, a one-line error) then
     never pays matplotlib's import, about half a second per process.
@@ -39,7 +40,10 @@ def pyplot():
     import matplotlib.pyplot as plt
 
     plt.rcParams.update({"axes.spines.top": False, "axes.spines.right": False, "axes.titleweight": "bold",
-                         "svg.hashsalt": "evmdo"})  # stable SVG ids: the same figure twice is the same file
+                         "svg.hashsalt": "evmdo",  # stable SVG ids: the same figure twice is the same file
+                         # laid out at the resolution its files are drawn at: tight_layout then measures
+                         # the texts the PNG draws (at 100 dpi it measured them once more, at another size)
+                         "figure.dpi": RASTER_DPI})
     return plt
 
 

@@ -5,12 +5,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
 from ..contracts import EVENTS
-from ..plotting import BASELINE_COLOUR, DEFAULT_FORMATS, OPTIMUM_COLOUR, save_figure
+from ..plotting import BASELINE_COLOUR, DEFAULT_FORMATS, OPTIMUM_COLOUR, pyplot, save_figure
+
+plt = pyplot()  # the house style from the first figure on (importing matplotlib.pyplot here would skip it)
 
 
 def convergence(rows: list[dict], directory: Path, formats: Sequence[str] = DEFAULT_FORMATS,

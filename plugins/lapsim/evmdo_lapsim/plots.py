@@ -9,15 +9,16 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import Normalize
 
 from evmdo.contracts import CompetitionResult, Trace
-from evmdo.plotting import DEFAULT_FORMATS, save_figure
+from evmdo.plotting import DEFAULT_FORMATS, pyplot, save_figure
 
 from .envelope import Performance
 from .tracks import Track, plot_track
+
+plt = pyplot()  # the house style from the first figure on (importing matplotlib.pyplot here would skip it)
 
 SPEED_COLOURS = "plasma"
 TO_KMH = 3.6

@@ -7,14 +7,15 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
 
 from evmdo.contracts import SkidpadResult, Trace
-from evmdo.plotting import save_figure
+from evmdo.plotting import pyplot, save_figure
 
 from .envelope import Performance
 from .plots import PlotInputs
+
+plt = pyplot()  # the house style from the first figure on (importing matplotlib.pyplot here would skip it)
 
 STANDARD_GRAVITY = 9.80665
 ENVELOPE_POINTS = 80
