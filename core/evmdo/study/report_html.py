@@ -74,13 +74,16 @@ def markdown_to_html(markdown: str, folder: Path, title: str, interactive: Seque
     :mod:`evmdo.study.report_interactive`) take the place of that section's paragraph."""
     parser = MarkdownIt("commonmark", {"html": False}).enable("table")
     body = parser.render(markdown)
-    numbers = iter(range(1, body.count("<img") + 1))
-    body = _FIGURE.sub(lambda match: _figure(folder, match, next(numbers)), body)
+    # Links, tables and headings are rewritten while the page is the Markdown's few tens of kB; the
+    # figures' data URIs and the interactive blocks (plotly.js alone is 4.8 MB) go in last, so each
+    # rewrite does not scan megabytes. The page is the same: none of those patterns is in them (tested).
     body = _LOCAL_REPORT_LINK.sub(lambda match: f'href="{match.group(1)}report.html"', body)
     body = body.replace("<table>", '<div class="table"><table>').replace("</table>", "</table></div>")
+    body, contents = _anchored_headings(body)
+    numbers = iter(range(1, body.count("<img") + 1))
+    body = _FIGURE.sub(lambda match: _figure(folder, match, next(numbers)), body)
     if interactive:
         body = body.replace(f"<p>{html.escape(INTERACTIVE_MARKER)}</p>", "\n".join(interactive))
-    body, contents = _anchored_headings(body)
     navigation = "".join(f'<li><a href="#{identifier}">{text}</a></li>' for identifier, text in contents)
     assets = resources.files("evmdo.study") / "report_assets"
     return (assets / "page.html").read_text().format(
