@@ -8,10 +8,10 @@ import weakref
 
 import pytest
 
+from evmdo.lifeline import frozen_heap
 from evmdo.study import figures, report_parallel, report_run, report_sweep
 from evmdo.study.recorder import Recorder
 from evmdo.study.report import write_report
-from evmdo.study.report_parallel import frozen_heap
 from evmdo.study.report_run import write_run_report
 from evmdo_test_support.report_pages import recorded_toy_run, toy_manager
 

@@ -19,6 +19,8 @@ import sys
 import threading
 import time
 import traceback
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 PR_SET_PDEATHSIG = 1  # linux/prctl.h
 PR_SET_NAME = 15
@@ -138,6 +140,26 @@ def freeze_heap() -> None:
     """Free the young generations' garbage, then exempt every object alive now from later collections."""
     gc.collect(1)
     gc.freeze()
+
+
+@contextmanager
+def frozen_heap() -> Iterator[None]:
+    """The objects alive when a report starts kept out of its full garbage collections, then given back.
+
+    A report makes a few hundred thousand short-lived matplotlib objects, enough for one or two full
+    collections, and each visits the whole heap: after a study, or in a sweep's report process, that
+    is 0.15-0.3 s of CPU (measured) for objects that outlive the report anyway. Frozen, they are not
+    visited, and the forked figure child, which inherits the frozen heap, does not write to (and so
+    copy) their pages either. The report's own garbage is collected as before. A heap already frozen
+    by its process (a pool worker's :class:`FreezeSchedule`) stays frozen afterwards.
+    """
+    already_frozen = gc.get_freeze_count() > 0
+    freeze_heap()
+    try:
+        yield
+    finally:
+        if not already_frozen:
+            gc.unfreeze()
 
 
 class FreezeSchedule:

@@ -10,13 +10,11 @@ built here instead, so an error surfaces as it would without the child.
 
 from __future__ import annotations
 
-import gc
 import multiprocessing
 import os
-from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Callable, Sequence
 
-from ..lifeline import die_with_parent, freeze_heap, name_process, quiet_child
+from ..lifeline import die_with_parent, name_process, quiet_child
 from .report_context import ReportContext
 
 SectionBuilder = Callable[[ReportContext], list[str]]
@@ -34,26 +32,6 @@ def _child(connection, parent_pid: int, builders: Sequence[SectionBuilder], cont
     finally:
         connection.close()
         os._exit(0)  # skip the parent's exit handlers, copied by the fork
-
-
-@contextmanager
-def frozen_heap() -> Iterator[None]:
-    """The objects alive when a report starts kept out of its full garbage collections, then given back.
-
-    A report makes a few hundred thousand short-lived matplotlib objects, enough for one or two full
-    collections, and each visits the whole heap: after a study, or in a sweep's report process, that
-    is 0.15-0.3 s of CPU (measured) for objects that outlive the report anyway. Frozen, they are not
-    visited, and the forked figure child, which inherits the frozen heap, does not write to (and so
-    copy) their pages either. The report's own garbage is collected as before. A heap already frozen
-    by its process (a pool worker's :class:`evmdo.lifeline.FreezeSchedule`) stays frozen afterwards.
-    """
-    already_frozen = gc.get_freeze_count() > 0
-    freeze_heap()
-    try:
-        yield
-    finally:
-        if not already_frozen:
-            gc.unfreeze()
 
 
 def build_sections(context: ReportContext, builders: Sequence[SectionBuilder],

@@ -13,6 +13,7 @@ from pydantic import ValidationError
 
 from ..errors import RunError
 from ..io import validation_message
+from ..lifeline import frozen_heap
 from ..plotting import DEFAULT_FORMATS
 from ..plugins import EvmdoPluginManager
 from .config import StudyConfig
@@ -22,7 +23,7 @@ from .problem import VehicleAnalysis, baseline_assembly, build_problem
 from .recorder import Recorder
 from .report_context import SHOWN_FORMATS, ReportContext, report_formats
 from .report_html import write_html
-from .report_parallel import build_sections, frozen_heap
+from .report_parallel import build_sections
 from .report_sections import SECTIONS, optimum_figures_section
 from .report_status import run_status, writable_output
 

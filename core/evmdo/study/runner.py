@@ -54,6 +54,13 @@ PARETO_SAMPLES_PER_VARIABLE = 10
 CANDIDATE_ORDER = {"model": (), "last_success": ("EVAL_QUEUE_SORT DIR_LAST_SUCCESS",)}
 
 
+def study_competition(config: StudyConfig, manager: EvmdoPluginManager) -> dict:
+    """The study's competition as its fingerprint and provenance record it (the simulator's track files included)."""
+    simulator = manager.simulator(config.simulator)
+    track_files = plugin_call(f"simulator '{simulator.name}'", simulator.competition_files, config.competition)
+    return competition_record(config.competition, track_files)
+
+
 def _workers(requested: int | None, config: StudyConfig) -> int:
     """--workers, else the study's setting, else one worker per CPU core (never changes the result)."""
     return requested or config.workers or os.cpu_count() or 1
@@ -110,9 +117,7 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
     forks its report's process there, with every model loaded)."""
     session = Session.start(overrides)
     run_dir = Path(run_dir)
-    simulator = manager.simulator(config.simulator)
-    track_files = plugin_call(f"simulator '{simulator.name}'", simulator.competition_files, config.competition)
-    competition = competition_record(config.competition, track_files)
+    competition = study_competition(config, manager)
     fingerprint = study_fingerprint(config, manager, baseline_path, fixed, competition)
     forced = check_resumable(run_dir, resume, force, fingerprint, overwrite)
     if resume and not forced:

@@ -14,8 +14,6 @@ import math
 import time
 from pathlib import Path
 
-from ..cli.util import plugin_call
-from ..competition import competition_record
 from ..errors import InputError, Interrupted
 from ..plugins import EvmdoPluginManager
 from ..runs.capture import collect
@@ -26,7 +24,7 @@ from .outcome import evaluate_baseline
 from .parallel import Failure, make_executor
 from .problem import build_problem
 from .recorder import Recorder
-from .runner import StudyOutcome, run_single
+from .runner import StudyOutcome, run_single, study_competition
 
 SWEEP_FILE = "sweep.json"
 MEMBER_STOP_GRACE_S = 10.0  # an interrupted member gets this long to record that it stopped
@@ -74,7 +72,7 @@ def run_sweep(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMana
     # what every member's provenance reads (installed distributions, the data files' SHA-256), once for all
     try:
         collect(member_config, manager, study_file=source, baseline_path=baseline_path, overrides=overrides,
-                competition=_competition(member_config, manager), plugin_versions=plugin_versions(member_config, manager))
+                competition=study_competition(member_config, manager), plugin_versions=plugin_versions(member_config, manager))
     except Exception:  # only a warm-up: each member reports what stops it
         pass
     executor = make_executor(functools.partial(_member, manager), workers, scheduler, timeout_s=None,
@@ -105,12 +103,6 @@ def run_sweep(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMana
                         sum(m.failed_evaluations for m in members), wall,
                         sum(m.replayed for m in members), "sweep finished", members=ranked, failed_members=failed,
                         already_finished=already_finished)
-
-
-def _competition(config: StudyConfig, manager: EvmdoPluginManager) -> dict:
-    simulator = manager.simulator(config.simulator)
-    track_files = plugin_call(f"simulator '{simulator.name}'", simulator.competition_files, config.competition)
-    return competition_record(config.competition, track_files)
 
 
 def _recorded_wall(run_dir: Path) -> float | None:
