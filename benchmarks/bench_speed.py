@@ -137,8 +137,10 @@ def study_run(python: Path, tree: Path, workers: int, study: str = "examples/stu
     return elapsed, (after.children_user - before.children_user) + (after.children_system - before.children_system)
 
 
-def reduced_sweep(tree: Path, members: int) -> str:
-    """The relaxed sweep cut to its first ``members`` designs, written beside it (it extends its neighbours)."""
+def reduced_sweep(tree: Path, members: int, folder: Path) -> str:
+    """The relaxed sweep cut to its first ``members`` designs, written into ``folder`` (a temporary one, not
+    examples/studies, where a test run at the same time would collect it); the file names it gives relative
+    to its own folder (the study it extends, its reference) are made absolute so they still name the same files."""
     import yaml
 
     studies = tree / "examples" / "studies"
@@ -147,9 +149,12 @@ def reduced_sweep(tree: Path, members: int) -> str:
     sweep["designs"] = sweep["designs"][:members]
     if sweep.get("labels"):
         sweep["labels"] = sweep["labels"][:members]
-    path = studies / f".bench_relaxed_{members}.yaml"
+    document["extends"] = str((studies / document["extends"]).resolve())
+    if isinstance(document.get("reference"), dict) and "path" in document["reference"]:
+        document["reference"]["path"] = str((studies / document["reference"]["path"]).resolve())
+    path = folder / f"bench_relaxed_{members}.yaml"
     path.write_text(yaml.safe_dump(document, sort_keys=False))
-    return str(path.relative_to(tree))
+    return str(path)
 
 
 def sweep_seconds(python: Path, tree: Path, members: int) -> float:
@@ -162,12 +167,9 @@ def sweep_seconds(python: Path, tree: Path, members: int) -> float:
     """
     smaller = max(1, members // 2)
     times = {}
-    for count in (smaller, members):
-        study = reduced_sweep(tree, count)
-        try:
-            times[count] = study_seconds(python, tree, 2, study)
-        finally:
-            (tree / study).unlink()
+    with tempfile.TemporaryDirectory(prefix="evmdo-bench-sweep-") as folder:
+        for count in (smaller, members):
+            times[count] = study_seconds(python, tree, 2, reduced_sweep(tree, count, Path(folder)))
     per_member = max(0.0, times[members] - times[smaller]) / (members - smaller)
     return times[members] + per_member * (SWEEP_MEMBERS - members)
 

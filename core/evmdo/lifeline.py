@@ -22,6 +22,8 @@ import traceback
 from collections.abc import Iterator
 from contextlib import contextmanager
 
+from . import timeline
+
 PR_SET_PDEATHSIG = 1  # linux/prctl.h
 PR_SET_NAME = 15
 POLL_INTERVAL_S = 0.5
@@ -32,7 +34,8 @@ def _libc():
 
 
 def name_process(name: str) -> None:
-    """Show ``name`` for this process in ``ps``/``top`` (Linux; a no-op elsewhere)."""
+    """Show ``name`` for this process in ``ps``/``top`` (Linux; a no-op elsewhere), and in the timeline."""
+    timeline.set_role(name)
     if sys.platform.startswith("linux"):
         try:
             _libc().prctl(PR_SET_NAME, ctypes.c_char_p(name.encode()[:15]), 0, 0, 0)

@@ -22,6 +22,7 @@ from typing import Any
 
 from pydantic import ValidationError
 
+from .. import timeline
 from ..errors import CheckFailed, EvmdoError, InputError, Interrupted, shorten
 from ..io import validation_message
 from ..plugins import get_plugin_manager
@@ -88,6 +89,7 @@ def _one_line(error: BaseException) -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    timeline.stamp("cli.main")
     _one_line_warnings()
     arguments = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in arguments or bool(os.environ.get("EVMDO_DEBUG"))
@@ -126,6 +128,7 @@ def console() -> None:
     are flushed; a process with another thread still running exits the ordinary way, which waits for it.
     """
     code = main()
+    timeline.stamp("cli.end")
     if threading.active_count() > 1:
         sys.exit(code)
     atexit._run_exitfuncs()

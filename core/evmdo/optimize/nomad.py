@@ -34,6 +34,7 @@ import traceback
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
+from .. import timeline
 from ..lifeline import die_with_parent, exit_reason, freeze_heap, name_process, quiet_child
 
 Blackbox = Callable[[list[float]], "tuple[float | Sequence[float], Sequence[float]] | None"]
@@ -157,7 +158,9 @@ def _drive_nomad(evaluate: Callable[[list[list[float]]], list[str | None]], x0, 
                 point.setBBO(text.encode())
         return [0 if t is None else 1 for t in texts]
 
+    timeline.stamp("nomad.start")
     raw = PyNomad.optimize(block if blocks else single, x0, lower, upper, parameters)
+    timeline.stamp("nomad.end")
     return {k: raw.get(k) for k in ("x_best_feas", "x_best_infeas", "nb_evals", "stop_reason")}
 
 
@@ -165,12 +168,16 @@ def _child(connection, parent_pid, x0, lower, upper, parameters, blocks) -> None
     """NOMAD runs here; every blackbox call is a round trip to the parent, which evaluates it."""
     die_with_parent(parent_pid)
     name_process("evmdo-nomad")
+    timeline.stamp("nomad.child")
     quiet_child(stdout_to_stderr=False)  # NOMAD's own messages would break the parent's --json
     freeze_heap()  # the parent's whole heap, copied by the fork: a full collection here would scan it all
 
     def evaluate(points):
+        timeline.stamp("nomad.send", len(points))
         connection.send(("evaluate", points))
-        return connection.recv()
+        answers = connection.recv()
+        timeline.stamp("nomad.recv", len(points))
+        return answers
 
     try:
         connection.send(("done", _drive_nomad(evaluate, x0, lower, upper, parameters, blocks)))
@@ -214,6 +221,7 @@ def _isolated(evaluator: _Evaluator, x0, lower, upper, parameters, blocks) -> di
                               daemon=False)
     process.start()
     child.close()
+    timeline.stamp("main.nomad_forked")
     finished = False
     searching = _WHILE_SEARCHING.get()
     token = _WHILE_SEARCHING.set(None)  # a run inside the blackbox is not the one the work waits on
@@ -225,9 +233,13 @@ def _isolated(evaluator: _Evaluator, x0, lower, upper, parameters, blocks) -> di
                 process.join()
                 raise OptimizerDied(f"NOMAD's process died ({exit_reason(process.exitcode)})") from None
             if kind == "evaluate":
-                parent.send(evaluator(payload))
+                timeline.stamp("main.block", len(payload))
+                answers = evaluator(payload)
+                timeline.stamp("main.answer", len(payload))  # before the send: NOMAD may run first
+                parent.send(answers)
                 if searching is not None:  # NOMAD searches for the next block now
                     searching()
+                    timeline.stamp("main.flushed")
             elif kind == "done":
                 finished = True
                 return payload

@@ -6,6 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from .. import timeline
 from ..cli.format import change, quantity
 from ..cli.report_ahead import ReportAhead
 from ..cli.util import sourced, table
@@ -122,7 +123,9 @@ def run_study_command(args: argparse.Namespace, manager: EvmdoPluginManager):
             print(f"evmdo: {run_dir} already finished ({outcome.stop_reason}); nothing to do: the recorded result follows "
                   "(pass a larger --budget to continue it)", file=sys.stderr)
         if args.report:
+            timeline.stamp("cli.report")
             report = ahead.write(run_dir, formats)
+            timeline.stamp("cli.reported")
             result["report"] = str(report)
             result["report_html"] = str(report.with_suffix(".html"))
     if outcome.failed_members:

@@ -5,7 +5,9 @@ point of a block before it evaluates the new ones. The journal answers recorded 
 the run, the probed start point from memory, and a point that was in flight when two runs
 died as failed; it marks the others in flight (the block in one write) and evaluates them through the executor,
 recording each as soon as it finishes, so a kill or Ctrl-C in the middle of a block loses
-only what was still running.
+only what was still running. With worker processes the mark is written just after the block is
+sent to them, while they evaluate, not before (the write is on no worker's path): a model that
+crashes costs its worker, not this process, and no result is recorded before the mark.
 
 With worker processes, a block's evaluations are written once the block is answered, while
 NOMAD searches for the next one (:func:`evmdo.optimize.nomad.while_nomad_searches`,
@@ -29,10 +31,11 @@ import gc
 import math
 from collections.abc import Sequence
 
+from .. import timeline
 from ..atc import SystemEvaluation
 from ..lifeline import FreezeSchedule
 from .encoded import EncodedEvaluation, encode
-from .parallel import Failure
+from .parallel import Failure, IsolatedPool
 from .recorder import POISON_RUNS, Recorder, point_key
 
 
@@ -55,6 +58,7 @@ class RunJournal:
         self._pending: list[list[float]] = []  # the block's new points, in the order the search will evaluate them
         self._best: tuple[str, EncodedEvaluation] | None = None  # point key and evaluation of the best feasible one
         self._heap = FreezeSchedule()
+        self._frozen_before = gc.get_freeze_count() > 0  # a heap frozen by someone else stays frozen (see close)
         self._unwritten: list[tuple[str, list[float], EncodedEvaluation]] = []  # finished, not yet written (see flush)
         self._pending_keys: list[str] = []  # the pending points' keys, computed once
         self.write_at_once = write_at_once  # evaluations in this process (a sweep's member): each row as it finishes
@@ -94,8 +98,10 @@ class RunJournal:
         return self._best[1].evaluation if self._best is not None and self._best[0] == point else None
 
     def close(self) -> None:
-        """The run is over: the frozen heap goes back to the collector (this process may go on, e.g. a test's)."""
-        if self._heap.freezes:
+        """The run is over: the heap this journal froze goes back to the collector (this process may go on, e.g. a
+        test's). A heap already frozen when the run began (a caller's :func:`evmdo.lifeline.frozen_heap`) stays
+        frozen, as that function does: ``gc.unfreeze`` gives back every frozen object, not only the journal's."""
+        if self._heap.freezes and not self._frozen_before:
             gc.unfreeze()
 
     def lookup(self, point: Sequence[float]):
@@ -125,7 +131,6 @@ class RunJournal:
         keys, self._pending_keys = self._pending_keys[:len(xs)], self._pending_keys[len(xs):]
         if len(points) != len(xs):
             raise RuntimeError(f"the search evaluates {len(xs)} points but asked about {len(points)} new ones")
-        self.recorder.start(points)  # in flight, in one write, before any of them runs
         results: list = [None] * len(xs)
 
         def on_done(index: int, outcome) -> None:
@@ -133,7 +138,15 @@ class RunJournal:
                 outcome = failed_evaluation(self.coordinator, points[index], outcome.reason)
             self._finish(points[index], outcome, keys[index])
             results[index] = outcome
-        self.executor.map(xs, on_done)
+
+        def mark() -> None:  # in flight, in one write, before any result is recorded
+            self.recorder.start(points)
+            timeline.stamp("main.marked", len(xs))
+        if isinstance(self.executor, IsolatedPool):  # the workers start first; nothing is recorded until the mark is written
+            self.executor.map(xs, on_done, on_dispatched=mark)
+        else:  # in this process (a crash here must find the block marked) or on a cluster
+            mark()
+            self.executor.map(xs, on_done)
         return results
 
     def record(self, point: Sequence[float], evaluation: SystemEvaluation) -> None:

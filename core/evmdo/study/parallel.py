@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from multiprocessing.connection import wait
 from typing import Any
 
+from .. import timeline
 from ..lifeline import FreezeSchedule, describe_exception, die_with_parent, exit_reason, freeze_heap, name_process, quiet_child, stopping
 
 OnDone = Callable[[int, Any], None]
@@ -39,6 +40,7 @@ class Failure:
 def _worker(connection, parent_pid: int, function: Callable, inherited: list) -> None:
     die_with_parent(parent_pid)
     name_process("evmdo-worker")
+    timeline.stamp("worker.start")
     quiet_child()
     for other in inherited:  # the other workers' pipe ends, copied by the fork
         other.close()
@@ -48,6 +50,7 @@ def _worker(connection, parent_pid: int, function: Callable, inherited: list) ->
 
     threadpool_limits(limits=1)
     freeze_heap()  # what the fork copied lives as long as the worker: full collections need not scan it
+    timeline.stamp("worker.ready")
     try:
         _serve(connection, function)
     except KeyboardInterrupt:  # SIGTERM between items
@@ -69,17 +72,20 @@ def _serve(connection, function: Callable) -> None:
             break
         if message is None or stopping():
             break
+        timeline.stamp("worker.recv", len(message))
         for position, (index, item) in enumerate(message):  # a chunk: answered item by item
             if stop or stopping():  # asked to stop: the rest of the chunk goes back to the parent's queue
                 for later, _ in message[position:]:
                     connection.send((later, NOT_STARTED, "not started"))
                 return
+            timeline.stamp("worker.eval", index)
             try:
                 reply = (index, True, function(item))
             except KeyboardInterrupt:  # SIGTERM (see evmdo.lifeline.quiet_child): answer, then stop
                 reply, stop = (index, False, "evaluation process stopped by SIGTERM"), True
             except BaseException as error:  # anything a model raises is that item's failure
                 reply = (index, False, describe_exception(error))
+            timeline.stamp("worker.done", index)
             try:
                 connection.send(reply)
             except (EOFError, OSError):  # the parent is gone or stopped listening
@@ -148,6 +154,7 @@ class IsolatedPool:
     def _dispatch(self, worker: _Worker, chunk: list[int], items: Sequence) -> _Worker:
         """Send the items of ``chunk`` to ``worker`` in one message; one that died while idle is replaced first."""
         message = [(index, items[index]) for index in chunk]
+        timeline.stamp("main.send", len(chunk))  # before: the woken worker may run first
         for attempt in range(2):
             try:
                 worker.connection.send(message)
@@ -176,7 +183,9 @@ class IsolatedPool:
             chunks.append([queue.popleft() for _ in range(size)])
         return chunks
 
-    def map(self, items: Sequence, on_done: OnDone | None = None) -> list:
+    def map(self, items: Sequence, on_done: OnDone | None = None, on_dispatched: Callable[[], None] | None = None) -> list:
+        """Evaluate ``items``; ``on_done`` is called as each finishes, ``on_dispatched`` once the first chunks are
+        sent (work that must precede every result but need not delay the workers, e.g. a block's in-flight mark)."""
         results: list = [None] * len(items)
         queue = deque(range(len(items)))
         busy: list[_Worker] = []
@@ -206,6 +215,9 @@ class IsolatedPool:
             if queue and idle:
                 for worker, chunk in zip(idle, self._chunks(queue, len(idle))):
                     busy.append(self._dispatch(worker, chunk, items))
+            if on_dispatched is not None:
+                on_dispatched()
+                on_dispatched = None
             report()  # (recording a result takes about half a millisecond: an idle worker must not wait for it)
             if not busy:
                 break
@@ -216,6 +228,7 @@ class IsolatedPool:
                 if worker.connection in ready:
                     try:
                         index, ok, payload = worker.connection.recv()
+                        timeline.stamp("main.result", index)
                     except (EOFError, OSError):  # the worker died mid-item
                         worker.process.join(timeout=5)
                         lose(worker, f"evaluation process {exit_reason(worker.process.exitcode)}")

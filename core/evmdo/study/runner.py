@@ -14,6 +14,7 @@ import signal
 from collections.abc import Callable
 from pathlib import Path
 
+from .. import timeline
 from ..atc import SystemEvaluation
 from ..cli.util import plugin_call
 from ..competition import competition_record
@@ -115,6 +116,7 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
     ``in_process`` evaluates in this process (:mod:`evmdo.study.inline`: a sweep's member, isolated as a whole);
     ``before_workers`` is called once the baseline is scored, before any worker starts (the study command
     forks its report's process there, with every model loaded)."""
+    timeline.stamp("study.start")
     session = Session.start(overrides)
     run_dir = Path(run_dir)
     competition = study_competition(config, manager)
@@ -125,6 +127,7 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
         if done is not None:  # nothing left to do: the recorded result, not a replay
             return done
     baseline, baseline_result = scored_baseline or evaluate_baseline(config, baseline_path, manager, with_result=True)
+    timeline.stamp("study.baseline")
     if before_workers is not None:
         before_workers()
     start = coupling_start(config, baseline_result)
@@ -138,11 +141,13 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
         # a worker answers with the row's columns encoded, not the evaluation's models (evmdo.study.encoded)
         executor = make_executor(EncodingEvaluator(coordinator.evaluate), _workers(workers, config), scheduler,
                                  timeout_s=config.evaluation_timeout_s, scheduler_timeout_s=config.scheduler_timeout_s)
+    timeline.stamp("study.pool")
     recorder = None
     try:
         x0 = coordinator.encode(start_point(config))
         recorded = set() if overwrite else recorded_points(run_dir)
         probes = {} if point_key(x0) in recorded else {point_key(x0): _probe(executor, coordinator, x0, source)}
+        timeline.stamp("study.probed")
         if overwrite and run_dir.exists():
             remove_run(run_dir)  # the new run is valid: only now does the old one go
         recorder = open_run(run_dir, config, baseline_path, fixed, coordinator, baseline, fingerprint, forced)
@@ -154,10 +159,12 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
                                                     plugin_versions=plugin_versions(config, manager),
                                                     started_utc=session.started_utc))
         session.begin(recorder)
+        timeline.stamp("study.recorder")
         journal = RunJournal(coordinator, executor, recorder, probes, _progress(progress, config.budget, config.name),
                              write_at_once=isinstance(executor, InlineExecutor))
         return _optimize(config, coordinator, journal, manager, baseline, session)
     finally:
+        timeline.stamp("study.closing")
         executor.close()
         if recorder is not None:
             session.record(run_dir)  # after the workers are gone, so their CPU time counts
@@ -173,6 +180,7 @@ def _optimize(config: StudyConfig, coordinator, journal: RunJournal, manager, ba
                                          evaluate_batch=journal.evaluate, block_size=config.block_size, journal=journal,
                                          extra_parameters=_search_parameters(config))
             journal.flush()
+        timeline.stamp("study.searched")
     except KeyboardInterrupt:
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the clean-up short
         stopped = Interrupted("interrupted; resume with --resume")
@@ -208,6 +216,7 @@ def _optimize(config: StudyConfig, coordinator, journal: RunJournal, manager, ba
         row = recorder.best()
     best = None if row is None else final_best(config, coordinator, row, manager, journal.evaluation(row["point"]))
     recorder.set_meta("best", best)
+    timeline.stamp("study.best")
     total, failed = recorder.counts()
     recorder.set_meta("finished", {"wall_s": study_wall, "session_wall_s": wall, "stop_reason": nomad.stop_reason,
                                    "replayed": journal.replayed,
