@@ -29,7 +29,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 PHASES = ("imported", "cli.main", "study.start", "study.baseline", "study.pool", "study.probed", "study.recorder",
-          "search", "study.searched", "study.best", "study.closing", "cli.report", "cli.reported", "cli.end")
+          "search", "study.searched", "study.best", "study.closing", "study.closed", "cli.report", "cli.reported", "cli.end")
 
 
 Event = tuple  # (pid, role, wall ns, CPU ns, runqueue ns, name, value)

@@ -249,9 +249,9 @@ class IsolatedPool:
 
     def close(self) -> None:
         """Stop the workers (an interrupted study does not wait for running items beyond the grace)."""
-        for worker in self._pool:
-            if self.stop_grace_s > 0 and worker.process.is_alive():
-                worker.process.terminate()  # all at once: the grace runs in parallel
+        for worker in self._pool:  # all at once: the grace, or the exits of killed workers, run in parallel
+            if worker.process.is_alive():
+                (worker.process.terminate if self.stop_grace_s > 0 else worker.process.kill)()
         for worker in self._pool:
             worker.stop(self.stop_grace_s)
         self._pool = []

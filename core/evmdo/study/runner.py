@@ -166,6 +166,7 @@ def run_single(config: StudyConfig, baseline_path: Path, manager: EvmdoPluginMan
     finally:
         timeline.stamp("study.closing")
         executor.close()
+        timeline.stamp("study.closed")
         if recorder is not None:
             session.record(run_dir)  # after the workers are gone, so their CPU time counts
 
