@@ -5,18 +5,22 @@ test_study_loop_encoded's), and the journal giving back only the heap it froze."
 import gc
 import importlib
 import json
+import multiprocessing
 import os
+import signal
 from pathlib import Path
 
 import pytest
 
 from evmdo import timeline
+from evmdo.atc.nested import NestedATC
 from evmdo.study.config import load_study
 from evmdo.study.parallel import IsolatedPool
 from evmdo.study.recorder import Recorder
 from evmdo.study.runner import run_single
 from evmdo.testing import blocked_plugin_manager
 from evmdo_test_support import toy_vehicle
+from evmdo_test_support.faulty_gear import misbehave
 
 STUDY = Path(__file__).parent / "data" / "toy_study.yaml"
 
@@ -106,3 +110,39 @@ def test_no_timeline_is_written_unless_asked(tmp_path, monkeypatch):
     assert not timeline.enabled()
     timeline.stamp("anything")  # a no-op
     assert json.dumps(list(tmp_path.iterdir())) == "[]"
+
+
+def test_a_run_evaluating_here_commits_once_per_single_point_block(manager, tmp_path, monkeypatch):
+    writes = []
+    record, start = Recorder.record_many, Recorder.start
+    monkeypatch.setattr(Recorder, "record_many", lambda self, *a, **k: writes.append("rows") or record(self, *a, **k))
+    monkeypatch.setattr(Recorder, "start", lambda self, *a, **k: writes.append("mark") or start(self, *a, **k))
+    config, baseline = load_study(STUDY, ["budget=20", "block_size=1"])
+    outcome = run_single(config, baseline, manager, tmp_path / "run", progress=False, in_process=True)
+    assert outcome.evaluations == 20
+    # each point's mark goes with the rows finished before it; the last row alone at the end
+    assert writes == ["rows"] * 20
+    recorder = Recorder(tmp_path / "run", read_only=True)
+    assert recorder.counts() == (20, 0) and recorder.inflight() == {}
+
+
+def test_a_crash_here_keeps_the_rows_its_block_finished_before_it(manager, tmp_path, monkeypatch):
+    evaluate, calls = NestedATC.evaluate, []
+
+    def crash_on_the_seventh(self, x):
+        calls.append(1)
+        if len(calls) == 7:  # the start point, a block of four, then the second block's second point
+            misbehave("segfault")
+        return evaluate(self, x)
+    monkeypatch.setattr(NestedATC, "evaluate", crash_on_the_seventh)
+    config, baseline = load_study(STUDY, ["budget=20", "block_size=4"])
+    run = multiprocessing.get_context("fork").Process(target=run_single, args=(config, baseline, manager, tmp_path / "run"),
+                                                      kwargs={"progress": False, "in_process": True})
+    run.start()
+    run.join()
+    assert run.exitcode == -signal.SIGSEGV
+    recorder = Recorder(tmp_path / "run", read_only=True)
+    # the start point, the first block and the second block's first point are durable; the crash's point and the
+    # rest of its block are in flight
+    assert recorder.counts() == (6, 0)
+    assert recorder.inflight() and not set(recorder.inflight()) & set(recorder.recorded())

@@ -17,7 +17,10 @@ and durable, before the next block is evaluated, and whatever stops the run (Ctr
 a lost cluster) writes what finished first; only a kill -9 of the main process within those few
 milliseconds loses finished evaluations, which stay in flight and are evaluated again on
 resume. Evaluations in the main process (``write_at_once``, a sweep's member, where a crashing
-model ends the process) are written as each finishes.
+model ends the process) are written before the next evaluation starts, so a crash loses none that
+finished: within a block as each finishes, and the block's last one together with the next block's
+in-flight mark, in one transaction (a member's blocks are single points: one commit per evaluation,
+not two).
 
 It keeps the best feasible evaluation of this session in memory (:meth:`RunJournal.evaluation`),
 so the study's final best is the recorded evaluation itself, not the point evaluated once more;
@@ -61,7 +64,7 @@ class RunJournal:
         self._frozen_before = gc.get_freeze_count() > 0  # a heap frozen by someone else stays frozen (see close)
         self._unwritten: list[tuple[str, list[float], EncodedEvaluation]] = []  # finished, not yet written (see flush)
         self._pending_keys: list[str] = []  # the pending points' keys, computed once
-        self.write_at_once = write_at_once  # evaluations in this process (a sweep's member): each row as it finishes
+        self.write_at_once = write_at_once  # evaluations in this process (a sweep's member): see the module
 
     def _finish(self, point: Sequence[float], evaluation: SystemEvaluation | EncodedEvaluation,
                 key: str | None = None) -> None:
@@ -76,17 +79,16 @@ class RunJournal:
         # the recorder's best (feasible, no error, least objective, the earliest of equals), kept in memory
         if evaluation.feasible and (self._best is None or evaluation.objective < self._best[1].objective):
             self._best = key, evaluation
-        if self.write_at_once:
-            self.flush()
 
-    def flush(self) -> None:
-        """Write the evaluations that finished since the last flush, in the order they finished, in one transaction."""
-        if not self._unwritten:
+    def flush(self, start: list[list[float]] = ()) -> None:
+        """Write the evaluations that finished since the last flush, in the order they finished, in one transaction,
+        with ``start`` (the next block's points) marked in flight in it."""
+        if not self._unwritten and not start:
             return
         unwritten = self._unwritten
         # only once written are they taken off: a failed write stops the run with them still pending
         self.recorder.record_many([(point, evaluation) for _, point, evaluation in unwritten],
-                                  self.coordinator.constraint_names, keys=[key for key, _, _ in unwritten])
+                                  self.coordinator.constraint_names, keys=[key for key, _, _ in unwritten], start=start)
         self._unwritten = []
         best = f"{self.best_score:.2f}" if self.best_score > -math.inf else "-"
         self.bar.update(self.task, advance=len(unwritten), best=best)
@@ -104,8 +106,15 @@ class RunJournal:
         if self._heap.freezes and not self._frozen_before:
             gc.unfreeze()
 
+    def while_searching(self) -> None:
+        """What the main process does while NOMAD searches for the next block (:func:`while_nomad_searches`): write
+        the block's rows, off the workers' path; a run evaluating here writes them with the next block's mark."""
+        if not self.write_at_once:
+            self.flush()
+
     def lookup(self, point: Sequence[float]):
-        self.flush()  # a search run without while_nomad_searches (nothing is unwritten when it asks otherwise)
+        if not self.write_at_once:  # a search run without while_nomad_searches (nothing is unwritten otherwise)
+            self.flush()
         key = point_key(list(point))
         if key in self._recorded:
             self.replayed += 1
@@ -138,13 +147,18 @@ class RunJournal:
                 outcome = failed_evaluation(self.coordinator, points[index], outcome.reason)
             self._finish(points[index], outcome, keys[index])
             results[index] = outcome
+            if self.write_at_once and index < len(xs) - 1:  # the next evaluation here starts once this one is durable
+                self.flush()
 
         def mark() -> None:  # in flight, in one write, before any result is recorded
             self.recorder.start(points)
             timeline.stamp("main.marked", len(xs))
         if isinstance(self.executor, IsolatedPool):  # the workers start first; nothing is recorded until the mark is written
             self.executor.map(xs, on_done, on_dispatched=mark)
-        else:  # in this process (a crash here must find the block marked) or on a cluster
+        elif self.write_at_once:  # evaluated here: the rows finished so far and the mark, durable before it begins
+            self.flush(start=points)
+            self.executor.map(xs, on_done)
+        else:  # on a cluster
             mark()
             self.executor.map(xs, on_done)
         return results

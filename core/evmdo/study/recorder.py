@@ -162,9 +162,11 @@ class Recorder:
         self.record_many([(point, evaluation)], constraint_names)
 
     def record_many(self, finished: list[tuple[list[float], SystemEvaluation | EncodedEvaluation]],
-                    constraint_names: list[str], keys: list[str] | None = None) -> None:
+                    constraint_names: list[str], keys: list[str] | None = None, start: list[list[float]] = ()) -> None:
         """Write ``finished`` (point, evaluation) rows, in order, and take them off the in-flight list: in one
-        transaction (one commit for a block, not two per row), so a failed write records none of them."""
+        transaction (one commit for a block, not two per row), so a failed write records none of them. Points in
+        ``start`` are marked in flight in the same transaction (:meth:`start`: the next block's, whose evaluations
+        in this process must not begin before the finished ones are durable)."""
         keys = keys or [point_key(point) for point, _ in finished]
         created = time.time()
         rows = [_row(key, encode(evaluation, keep=False), constraint_names, created)
@@ -174,6 +176,8 @@ class Recorder:
             try:
                 self._db.executemany(INSERT_ROW, rows)
                 self._db.executemany("DELETE FROM inflight WHERE point = ?", [(key,) for key in keys])
+                if start:
+                    self._mark(start)
                 self._db.execute("COMMIT")
             except BaseException:
                 if self._db.in_transaction:  # (SQLite may have rolled back already, e.g. on a full disk)
@@ -189,11 +193,17 @@ class Recorder:
 
     def start(self, points: list[list[float]]) -> list[int]:
         """Mark ``points`` in flight; returns, per point, how many runs had it in flight before."""
+        try:
+            return self._mark(points)
+        except sqlite3.Error as error:  # a full disk, a vanished directory: stop, keep what is recorded
+            raise RunError(f"{self.path}: cannot record ({error}); what finished before is kept: "
+                           "resume with --resume once the disk is fixed") from None
+
+    def _mark(self, points: list[list[float]]) -> list[int]:
         keys = [point_key(p) for p in points]
         previous = dict(self._db.execute(f"SELECT point, runs FROM inflight WHERE point IN ({','.join('?' * len(keys))})",
                                          keys).fetchall()) if keys else {}
-        self._write("INSERT OR REPLACE INTO inflight VALUES (?, ?)", [(k, previous.get(k, 0) + 1) for k in keys],
-                    many=True)
+        self._db.executemany("INSERT OR REPLACE INTO inflight VALUES (?, ?)", [(k, previous.get(k, 0) + 1) for k in keys])
         return [previous.get(k, 0) for k in keys]
 
     def inflight(self) -> dict[str, int]:

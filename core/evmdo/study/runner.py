@@ -176,7 +176,7 @@ def _optimize(config: StudyConfig, coordinator, journal: RunJournal, manager, ba
     stopped: BaseException | None = None
     previous_handler = signal.getsignal(signal.SIGINT)
     try:
-        with journal.bar, while_nomad_searches(journal.flush):  # a block's rows are written while NOMAD searches
+        with journal.bar, while_nomad_searches(journal.while_searching):  # a block's rows are written while NOMAD searches
             nomad = coordinator.optimize(start_point(config), budget=config.budget, seed=config.seed,
                                          evaluate_batch=journal.evaluate, block_size=config.block_size, journal=journal,
                                          extra_parameters=_search_parameters(config))
