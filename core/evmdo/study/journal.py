@@ -80,7 +80,7 @@ class RunJournal:
         if evaluation.feasible and (self._best is None or evaluation.objective < self._best[1].objective):
             self._best = key, evaluation
 
-    def flush(self, start: list[list[float]] = ()) -> None:
+    def flush(self, start: Sequence[list[float]] = ()) -> None:
         """Write the evaluations that finished since the last flush, in the order they finished, in one transaction,
         with ``start`` (the next block's points) marked in flight in it."""
         if not self._unwritten and not start:

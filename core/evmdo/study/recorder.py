@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 import sqlite3
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -162,7 +163,7 @@ class Recorder:
         self.record_many([(point, evaluation)], constraint_names)
 
     def record_many(self, finished: list[tuple[list[float], SystemEvaluation | EncodedEvaluation]],
-                    constraint_names: list[str], keys: list[str] | None = None, start: list[list[float]] = ()) -> None:
+                    constraint_names: list[str], keys: list[str] | None = None, start: Sequence[list[float]] = ()) -> None:
         """Write ``finished`` (point, evaluation) rows, in order, and take them off the in-flight list: in one
         transaction (one commit for a block, not two per row), so a failed write records none of them. Points in
         ``start`` are marked in flight in the same transaction (:meth:`start`: the next block's, whose evaluations
@@ -199,7 +200,7 @@ class Recorder:
             raise RunError(f"{self.path}: cannot record ({error}); what finished before is kept: "
                            "resume with --resume once the disk is fixed") from None
 
-    def _mark(self, points: list[list[float]]) -> list[int]:
+    def _mark(self, points: Sequence[list[float]]) -> list[int]:
         keys = [point_key(p) for p in points]
         previous = dict(self._db.execute(f"SELECT point, runs FROM inflight WHERE point IN ({','.join('?' * len(keys))})",
                                          keys).fetchall()) if keys else {}
