@@ -12,7 +12,9 @@ Runs ``evmdo study STUDY --workers N [--report]`` with ``EVMDO_TIMELINE`` set (s
 - the critical chain of a block, as medians and sums over the run's blocks: NOMAD generating
   the block's points, the points reaching the main process, its dispatch, the evaluations (and
   how long each worker sat idle in them), the last result back, the answers reaching NOMAD;
-  beside it, the recording, which overlaps NOMAD's next generation.
+  beside it, the recording, which overlaps NOMAD's next generation;
+- the search's chain from CPU alone (each piece's CPU in place of its wall): what a quiet machine
+  would wait for, measured on a shared one.
 """
 
 from __future__ import annotations
@@ -144,6 +146,45 @@ def blocks(events: list[Event], main_pid: int) -> list[dict[str, float]]:
     return rows
 
 
+# What the CPU model charges for a pipe message between processes: a round trip measured 15 us (median of
+# 3 000, load 9) where the two hand off on one core; waking a process on an idle core of this VM costs more.
+HOP_MS = 0.05
+HANDOFF_MS = 0.1  # a worker's next item after its last result: a hop each way and the main process's dispatch
+
+
+def cpu_model(events: list[Event], main_pid: int, rows: list[dict[str, float]]) -> dict[str, float]:
+    """The search's chain with each piece's CPU in place of its wall (seconds), i.e. without the machine's load:
+    each block's evaluations list-scheduled on two workers in dispatch order, NOMAD's generation, the main
+    process's own segments, four hops a block. On a shared machine it says what a quiet one would wait for."""
+    starts = [e[2] for e in events if e[0] == main_pid and e[5] == "main.block"]
+    items: dict[int, list[tuple[int, float]]] = {}
+    running: dict[int, Event] = {}
+    for event in events:
+        if event[5] == "worker.eval":
+            running[event[0]] = event
+        elif event[5] == "worker.done" and event[0] in running:
+            began = running.pop(event[0])
+            k = bisect.bisect_right(starts, began[2]) - 1
+            items.setdefault(k, []).append((began[2], (event[3] - began[3]) / 1e6))
+    scheduled = halves = 0.0
+    for k, costs in items.items():
+        if k < 1:  # the probe and the start point's block
+            continue
+        busy = [0.0, 0.0]
+        for _, cost in sorted(costs):
+            busy[busy.index(min(busy))] += cost + HANDOFF_MS
+        scheduled += max(busy)
+        halves += sum(cost for _, cost in costs) / 2
+    model = {"evaluations, list-scheduled on 2 workers": scheduled / 1e3,
+             "  (perfect halves)": halves / 1e3,
+             "NOMAD's CPU generating": sum(r["  of it NOMAD's CPU"] for r in rows) / 1e3,
+             "main process's own segments": sum(r["main: look-ups, in-flight mark, dispatch"]
+                                                + r["main: last result to answers"] for r in rows) / 1e3,
+             f"hops, 4 a block at {HOP_MS} ms": len(rows) * 4 * HOP_MS / 1e3}
+    model["chain"] = sum(v for k, v in model.items() if not k.startswith("  "))
+    return model
+
+
 def print_tables(path: Path) -> None:
     events = read(path)
     main_pid = next((e[0] for e in events if e[5] == "cli.main"), None) or next(e[0] for e in events if e[5] == "main.block")
@@ -164,6 +205,9 @@ def print_tables(path: Path) -> None:
             continue
         values = [r.get(key, 0.0) for r in rows]
         print(f"| {key} | {statistics.median(values):.3f} | {statistics.fmean(values):.3f} | {sum(values) / 1e3:.3f} |")
+    print("\n| the search's chain from CPU alone (no load) | s |\n|---|---|")
+    for key, value in cpu_model(events, main_pid, rows).items():
+        print(f"| {key} | {value:.2f} |")
     sizes = sorted({int(r["points"]) for r in rows})
     print("\n| block size | blocks | median block ms | median evaluations ms |\n|---|---|---|---|")
     for size in sizes:
