@@ -6,8 +6,8 @@ the run, the probed start point from memory, and a point that was in flight when
 died as failed; it marks the others in flight (the block in one write) and evaluates them through the executor,
 recording each as soon as it finishes, so a kill or Ctrl-C in the middle of a block loses
 only what was still running. With worker processes the mark is written just after the block is
-sent to them, while they evaluate, not before (the write is on no worker's path): a model that
-crashes costs its worker, not this process, and no result is recorded before the mark.
+sent to them, while they start evaluating, not before: a model that crashes costs its worker, not
+this process, and no result is recorded before the mark.
 
 With worker processes, a block's evaluations are written once the block is answered, while
 NOMAD searches for the next one (:func:`evmdo.optimize.nomad.while_nomad_searches`,
