@@ -9,6 +9,7 @@ the friction brakes take the rest.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -131,28 +132,42 @@ def tail(energy: SegmentEnergy, start: int) -> SegmentEnergy:
                             for name, value in values.items()})
 
 
-class JoinedEnergy(SegmentEnergy):
+class LaterEnergy(SegmentEnergy):
+    """A segment record computed when a field is first read (``build`` gives it, once).
+
+    A study reads a run's totals only; its segments are for traces, plots and tests. The
+    record's fields are ``build()``'s. ``dataclasses.replace`` and the like, which pass every
+    field, get a plain segment record.
+    """
+
+    def __init__(self, build: Callable[[], SegmentEnergy] | None = None, **fields):
+        if fields:  # every field given (dataclasses.replace, copies): an ordinary record
+            super().__init__(**fields)
+        else:
+            object.__setattr__(self, "_build", build)
+
+    def __getattr__(self, name: str):  # only for what the instance lacks: the fields, until built
+        build = self.__dict__.get("_build")
+        if build is None or name not in SegmentEnergy.__dataclass_fields__:
+            raise AttributeError(name)
+        whole = build()
+        for field_name in SegmentEnergy.__dataclass_fields__:
+            object.__setattr__(self, field_name, getattr(whole, field_name))
+        del self.__dict__["_build"]
+        return self.__dict__[name]
+
+
+class JoinedEnergy(LaterEnergy):
     """``joined(head, tail(earlier, <head's segments>))``, put together when a field is first read.
 
     A later run whose segments from its join with an earlier run on are that run's (the
     endurance's running lap, joining the standing lap's profile) keeps its own head only:
     a study reads its totals, and only traces, plots and tests read its segments.
-    ``dataclasses.replace`` and the like, which pass every field, get a plain segment record.
     """
 
     def __init__(self, head: SegmentEnergy | None = None, earlier: SegmentEnergy | None = None, **fields):
-        if fields:  # every field given (dataclasses.replace, copies): an ordinary record
+        if fields:
             super().__init__(**fields)
         else:
-            object.__setattr__(self, "_parts", (head, earlier))
-
-    def __getattr__(self, name: str):  # only for what the instance lacks: the fields, until joined
-        parts = self.__dict__.get("_parts")
-        if parts is None or name not in SegmentEnergy.__dataclass_fields__:
-            raise AttributeError(name)
-        head, earlier = parts
-        whole = joined(head, tail(earlier, int(head.time_s.size)))
-        for field_name in SegmentEnergy.__dataclass_fields__:
-            object.__setattr__(self, field_name, getattr(whole, field_name))
-        del self.__dict__["_parts"]
-        return self.__dict__[name]
+            assert head is not None and earlier is not None
+            super().__init__(lambda: joined(head, tail(earlier, int(head.time_s.size))))

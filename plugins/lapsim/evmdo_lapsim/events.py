@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
@@ -22,7 +23,7 @@ from evmdo.contracts import (
 )
 
 from . import kernel, kernel_lap, scoring
-from .energy import JOULE_PER_WH, JoinedEnergy, SegmentEnergy, joined, segment_energy as reference_segment_energy, tail
+from .energy import JOULE_PER_WH, JoinedEnergy, LaterEnergy, SegmentEnergy, joined, segment_energy as reference_segment_energy, tail
 from .envelope import Performance
 from .parameters import read_yaml
 from .sag import with_pack_losses
@@ -72,6 +73,18 @@ class Run:
     auxiliary_power_W: float = 0.0
     kernel_arrays: tuple | None = None   # the compiled kernel's own output (``kernel.solve_run``), when it solved the run
     joins: Run | None = None  # the earlier run whose segments this one's are from their join on (kernel_arrays: the head's)
+    # solved for its totals only (``kernel.solve_totals``): its compact book (a later run merges into it), and
+    # how to solve it again with its record (``recorded``); kernel_arrays' per-wheel and per-segment entries are None
+    book: np.ndarray | None = field(default=None, repr=False)
+    again: Callable[[], Run] | None = field(default=None, repr=False, compare=False)
+
+    def recorded(self) -> Run:
+        """This run with its per-segment record: itself, or (solved for its totals only) the same run solved again, once."""
+        if self.again is None:
+            return self
+        if "_recorded" not in self.__dict__:
+            self.__dict__["_recorded"] = self.again()
+        return self.__dict__["_recorded"]
 
     @cached_property
     def time_s(self) -> float:
@@ -162,9 +175,52 @@ def _segment_arrays(run: Run) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate([wheels, earlier_wheels[head:]]), np.concatenate([segments, earlier_segments[head:]])
 
 
-def solve_run(performance: Performance, track, start_speed_mps: float, closed: bool, merge: Run | None = None) -> Run:
+def _totals_run(performance: Performance, lengths: np.ndarray, curvature: np.ndarray, start_speed_mps: float, closed: bool,
+                merge: Run | None, book: np.ndarray | None) -> Run:
+    """The compiled run's speeds and totals without its per-segment record (built when first read: ``Run.recorded``).
+
+    A closed lap keeps its compact book: that is what a running lap merges into. ``book``: the
+    earlier run's, in full.
+    """
+    cap = regeneration_cap_W(performance)
+    speeds, steady, envelope, totals, own_book = kernel.solve_totals(
+        performance, lengths, curvature, start_speed_mps, closed, cap,
+        None if merge is None else (*merge.kernel_arrays[:3], book), keep_book=closed)  # type: ignore[index]
+    profile_steady, profile_envelope = (steady, envelope) if merge is None else (merge.profile.steady_state_mps,
+                                                                                 merge.profile.braking_mps)
+
+    def again() -> Run:
+        return _compiled_run(performance, lengths, curvature, start_speed_mps, closed, None if merge is None else merge.recorded())
+
+    run = Run(lengths_m=lengths, curvature_1pm=curvature,
+              profile=SpeedProfile(speed_mps=speeds, steady_state_mps=profile_steady, braking_mps=profile_envelope),
+              energy=LaterEnergy(lambda: run.recorded().energy), auxiliary_power_W=performance.vehicle.auxiliary_power_W,
+              kernel_arrays=(speeds, steady, envelope, None, None, totals), joins=merge,
+              book=own_book if closed else None, again=again)
+    return run
+
+
+def _full_book(run: Run) -> np.ndarray | None:
+    """A totals-only run's compact book over all its segments (a merged run's tail from the run it joins), or None."""
+    if run.book is None:
+        return None
+    if run.joins is None:
+        return run.book
+    earlier = _full_book(run.joins)
+    return None if earlier is None else np.concatenate([run.book, earlier[run.book.shape[0]:]])
+
+
+def solve_run(performance: Performance, track, start_speed_mps: float, closed: bool, merge: Run | None = None,
+              record: bool = True) -> Run:
+    """One run over ``track``. ``record`` False (compiled): its per-segment record is left until read (a study reads the totals)."""
     lengths = np.ascontiguousarray(track.segment_length_m, dtype=float)
     curvature = np.ascontiguousarray(track.curvature_1pm, dtype=float)
+    if performance.compiled and not record:
+        book = None if merge is None else _full_book(merge)
+        if merge is None or book is not None:
+            return _totals_run(performance, lengths, curvature, float(start_speed_mps), closed, merge, book)
+    if merge is not None:
+        merge = merge.recorded()
     if performance.compiled and (merge is None or merge.kernel_arrays is not None):
         return _compiled_run(performance, lengths, curvature, float(start_speed_mps), closed, merge)
     profile = speed_profile(performance, lengths, curvature, start_speed_mps, closed, merge.profile if merge else None)
@@ -190,9 +246,10 @@ def solve_run(performance: Performance, track, start_speed_mps: float, closed: b
                auxiliary_power_W=performance.vehicle.auxiliary_power_W)
 
 
-def acceleration(performance: Performance, track, refs: ScoringReferences | None = None) -> tuple[AccelerationResult, Run]:
-    """75 m from a standing start (thesis 3.4.1)."""
-    run = solve_run(performance, track, 0.0, closed=False)
+def acceleration(performance: Performance, track, refs: ScoringReferences | None = None,
+                 record: bool = True) -> tuple[AccelerationResult, Run]:
+    """75 m from a standing start (thesis 3.4.1); ``record``: as :func:`solve_run`."""
+    run = solve_run(performance, track, 0.0, closed=False, record=record)
     return AccelerationResult(time_s=run.time_s, top_speed_kmh=float(run.profile.speed_mps[-1]) * 3.6,
                               score=scoring.acceleration_score(run.time_s, refs)), run
 
@@ -210,9 +267,10 @@ def skidpad(performance: Performance, radius_m: float, refs: ScoringReferences |
                          braking_speed_mps=[speed, speed], ax_mps2=[0.0, 0.0], ay_mps2=[speed**2 / radius_m] * 2)
 
 
-def autocross(performance: Performance, track, refs: ScoringReferences | None = None) -> tuple[AutocrossResult, Run]:
-    """One lap from a standing start to the finish line (thesis 3.4.3)."""
-    run = solve_run(performance, track, 0.0, closed=False)
+def autocross(performance: Performance, track, refs: ScoringReferences | None = None,
+              record: bool = True) -> tuple[AutocrossResult, Run]:
+    """One lap from a standing start to the finish line (thesis 3.4.3); ``record``: as :func:`solve_run`."""
+    run = solve_run(performance, track, 0.0, closed=False, record=record)
     return AutocrossResult(time_s=run.time_s, score=scoring.autocross_score(run.time_s, refs)), run
 
 
@@ -232,13 +290,16 @@ def lap_sequence(laps: int, standing_laps: int) -> list[bool]:
 
 
 def endurance(performance: Performance, track, settings: EventSettings,
-              competition: Competition | None = None) -> EnduranceOutcome:
-    """The competition's standing and running laps (thesis: 2 + 14), stopped when the accumulator runs out (3.4.3)."""
+              competition: Competition | None = None, record: bool = True) -> EnduranceOutcome:
+    """The competition's standing and running laps (thesis: 2 + 14), stopped when the accumulator runs out (3.4.3).
+
+    ``record``: as :func:`solve_run`.
+    """
     competition = competition or default_competition()
     laps, refs = competition.endurance_laps, competition.scoring
     closed = bool(getattr(track, "closed", True))
-    standing = solve_run(performance, track, 0.0, closed)
-    running = solve_run(performance, track, float(standing.profile.speed_mps[-1]), closed, merge=standing)
+    standing = solve_run(performance, track, 0.0, closed, record=record)
+    running = solve_run(performance, track, float(standing.profile.speed_mps[-1]), closed, merge=standing, record=record)
     available_Wh = performance.vehicle.battery.energy_Wh
     net_Wh, time_s, used_Wh, regen_Wh, drag_Wh, laps_done, lap_energy = 0.0, 0.0, 0.0, 0.0, 0.0, 0, []
     auxiliary_Wh = 0.0

@@ -23,7 +23,7 @@ from .vehicle import VehicleModel
 __all__ = ["AVAILABLE", "KernelUnavailableWarning", "default_enabled", "enabled", "vehicle_parameters",
            "acceleration_grids", "acceleration_grids_pair", "steady_lateral", "steady_lateral_pair",
            "power_limited_top_speed", "braking_envelope", "forward_sweep",
-           "segment_energy", "solve_run"]
+           "segment_energy", "solve_run", "solve_totals"]
 
 
 class KernelUnavailableWarning(RuntimeWarning):
@@ -220,6 +220,7 @@ def segment_energy(vehicle: VehicleModel, speeds_mps: np.ndarray, lengths_m: np.
                          rolling_J=rolling_J, friction_brake_J=friction_J)
 
 _NO_MERGE = (np.zeros(1), np.zeros(1), np.zeros(1), np.zeros((0, 3, 4)), np.zeros((0, kernel_lap.SEGMENT_ROWS)))
+_NO_BOOK = np.zeros((0, kernel_lap.BOOK_COLUMNS))
 
 
 def _steady_arrays(steady) -> tuple[np.ndarray, np.ndarray]:
@@ -257,9 +258,32 @@ def solve_run(performance, lengths: np.ndarray, curvature: np.ndarray, start_spe
     full (``Run.kernel_arrays``, a merged run's completed by ``events._segment_arrays``); a merged
     run's own per-wheel and per-segment arrays are its head's, up to where it joins the earlier run.
     """
-    p, drive, brake, steps, lateral_steps, capability, inverse_square, top_speed, sag, lazy = _run_arguments(performance)
     merge_speed, merge_steady, merge_braking, merge_wheels, merge_segments = (
         _NO_MERGE if merge is None else (merge[0], merge[1], merge[2], merge[3], merge[4]))
+    return _solve(performance, lengths, curvature, start_speed_mps, closed, charge_power_W, merge_speed, merge_steady,
+                  merge_braking, merge_wheels, merge_segments, merge is not None, True, False, _NO_BOOK)[:6]
+
+
+def solve_totals(performance, lengths: np.ndarray, curvature: np.ndarray, start_speed_mps: float, closed: bool,
+                 charge_power_W: float, merge=None, keep_book: bool = False):
+    """:func:`solve_run` without the per-wheel and per-segment record: (speeds, caps, envelope, totals, book).
+
+    The same speeds and totals, bit for bit (``kernel_book``). ``merge``: the earlier run's speeds,
+    caps, envelope and its compact book in full; ``keep_book``: this run's book is returned (else
+    it has no rows), for a later run to merge into.
+    """
+    merge_speed, merge_steady, merge_braking, merge_book = (
+        (_NO_MERGE[0], _NO_MERGE[1], _NO_MERGE[2], _NO_BOOK) if merge is None else merge)
+    speeds, steady, envelope, _, _, totals, book = _solve(
+        performance, lengths, curvature, start_speed_mps, closed, charge_power_W, merge_speed, merge_steady, merge_braking,
+        _NO_MERGE[3], _NO_MERGE[4], merge is not None, False, bool(keep_book), merge_book)
+    return speeds, steady, envelope, totals, book
+
+
+def _solve(performance, lengths, curvature, start_speed_mps, closed, charge_power_W, merge_speed, merge_steady, merge_braking,
+           merge_wheels, merge_segments, merged, record, keep_book, merge_book):
+    p, drive, brake, steps, lateral_steps, capability, inverse_square, top_speed, sag, lazy = _run_arguments(performance)
     return kernel_lap.solve(p, drive, brake, steps, lateral_steps, capability, inverse_square, top_speed, lengths,
                             curvature, float(start_speed_mps), bool(closed), float(charge_power_W), merge_speed,
-                            merge_steady, merge_braking, merge_wheels, merge_segments, merge is not None, sag, *lazy)
+                            merge_steady, merge_braking, merge_wheels, merge_segments, merged, sag, *lazy, record, keep_book,
+                            merge_book)

@@ -13,15 +13,42 @@ import math
 import numpy as np
 
 from .jit import njit
-from .kernel_runs import backward_sweep, forward_sweep, segment_energy
-
-# Columns of the per-segment array (``kernel_runs.segment_energy``'s nine, then the pack's I^2 R).
-TIME, AX, AY, OUT_J, IN_J, DRAG_J, ROLLING_J, FRICTION_J, POWER_W, PACK_J = range(10)
-SEGMENT_ROWS = 10
-# Entries of the totals vector: the run's sums, then :class:`loads.RunLoads`'s fields.
-(TOTAL_TIME, TOTAL_OUT_J, TOTAL_IN_J, TOTAL_DRAG_J, DURATION, DISTANCE, MOTOR_J, INVERTER_J, GEAR_J, FRICTION_TOTAL_J,
- REGENERATED_J, AUXILIARY_J, POWER_SQUARED_TIME, PEAK_POWER, PEAK_LOSSES, PACK_TOTAL_J) = range(16)
-TOTALS = 16
+from .kernel_book import (  # noqa: F401 - the columns and totals entries are kernel_lap's public names
+    AUXILIARY_J,
+    AX,
+    AY,
+    BOOK_COLUMNS,
+    DISTANCE,
+    DRAG_J,
+    DURATION,
+    FRICTION_J,
+    FRICTION_TOTAL_J,
+    GEAR_J,
+    IN_J,
+    INVERTER_J,
+    MOTOR_J,
+    OUT_J,
+    PACK_J,
+    PACK_TOTAL_J,
+    PEAK_LOSSES,
+    PEAK_POWER,
+    POWER_SQUARED_TIME,
+    POWER_W,
+    REGENERATED_J,
+    ROLLING_J,
+    SEGMENT_ROWS,
+    TIME,
+    TOTAL_DRAG_J,
+    TOTAL_IN_J,
+    TOTAL_OUT_J,
+    TOTAL_TIME,
+    TOTALS,
+    add_segment,
+    book_head,
+    book_tail,
+    pack_loss,
+)
+from .kernel_runs import backward_sweep, forward_sweep
 
 
 @njit(inline=True)
@@ -78,8 +105,8 @@ def braking_envelope(brake, inv_dv, inv_da, lengths, curvatures, caps, closed, l
 @njit
 def solve(p, drive, brake, inv_dv, inv_da, capability, inverse_square, top_speed, lengths, curvature, start_speed,
           closed, charge_power, merge_speed, merge_steady, merge_braking, merge_wheels, merge_segments, merged, sag,
-          drive_lazy, drive_axes, brake_lazy, brake_axes):
-    """Speeds, caps, envelope [n+1], per-wheel [h, 3, 4] and per-segment [h, 10] arrays and totals of one run.
+          drive_lazy, drive_axes, brake_lazy, brake_axes, record, keep_book, merge_book):
+    """Speeds, caps, envelope [n+1], per-wheel [h, 3, 4] and per-segment [h, 10] arrays, totals and book [h, 8] of one run.
 
     h = n but for a merged run, whose segments from its join with the earlier run on (h of n)
     are the earlier run's ``merge_*`` and are not repeated here.
@@ -90,6 +117,10 @@ def solve(p, drive, brake, inv_dv, inv_da, capability, inverse_square, top_speed
     auxiliary W, inverter efficiency, on) of the pack (off: no pack losses, the thesis's reading).
     ``drive_lazy``/``brake_lazy``: that table's untabulated (NaN) cells are tabulated on first use
     from its ``*_axes`` (``kernel_runs.tabulate_cells``), so a run tabulates only the nodes it reads.
+    ``record``: the per-wheel and per-segment arrays are written (else they have no rows), and a
+    merged run's tail is summed from the earlier run's ``merge_wheels``/``merge_segments``; without
+    it, from the earlier run's compact ``merge_book`` (``kernel_book``). ``keep_book``: this run's
+    book is kept (else it has no rows), for a later run to merge into.
     """
     count = lengths.size
     magnitude = np.abs(curvature)
@@ -109,64 +140,43 @@ def solve(p, drive, brake, inv_dv, inv_da, capability, inverse_square, top_speed
                                drive_lazy, drive_axes)
         joined_at = count
     # a merged run keeps only its head's segments: from the join on they are the earlier run's (not copied)
-    wheels, segments = np.empty((joined_at, 3, 4)), np.empty((joined_at, SEGMENT_ROWS))
-    segment_energy(p, speeds, lengths, curvature, charge_power, wheels, segments, joined_at)
-    if sag[4] <= 0.0:  # no pack: no I^2 R (with it, _totals books every head segment's)
-        segments[:, PACK_J] = 0.0
-    tail_wheels, tail_segments = (merge_wheels, merge_segments) if merged else (wheels, segments)
-    return speeds, steady, envelope, wheels, segments, _joined_totals(speeds, lengths, wheels, segments, sag, joined_at,
-                                                                       tail_wheels, tail_segments)
+    rows = joined_at if record else 0
+    wheels, segments = np.empty((rows, 3, 4)), np.empty((rows, SEGMENT_ROWS))
+    book = np.empty((joined_at if keep_book else 0, BOOK_COLUMNS))
+    totals = np.zeros(TOTALS)
+    peak_power, peak_losses = book_head(p, speeds, lengths, curvature, charge_power, sag, joined_at, totals, record, wheels,
+                                        segments, keep_book, book)
+    if record:
+        for s in range(joined_at, count):
+            peak_power, peak_losses = _book_segment(totals, speeds, lengths, merge_wheels, merge_segments, s, sag[2], sag[3],
+                                                    peak_power, peak_losses)
+    else:
+        peak_power, peak_losses = book_tail(lengths, merge_book, joined_at, sag, totals, peak_power, peak_losses)
+    totals[AUXILIARY_J] = sag[2] * totals[DURATION]
+    totals[PEAK_POWER], totals[PEAK_LOSSES] = peak_power, peak_losses
+    return speeds, steady, envelope, wheels, segments, totals, book
 
 
 @njit(inline=True)
 def _pack_loss(segments, s, open_circuit, resistance, auxiliary):
-    """``sag.with_pack_losses`` on segment s: I^2 R added to what is drawn, withheld from what is regenerated."""
-    time = segments[s, TIME]
-    traction = (segments[s, OUT_J] - segments[s, IN_J]) / time if time > 0 else 0.0
-    terminal = traction + auxiliary
-    root = math.sqrt(max(open_circuit * open_circuit - 4.0 * resistance * terminal, 0.0))
-    current = 2.0 * terminal / (open_circuit + root)
-    loss = current * current * resistance * time if math.isfinite(time) else 0.0
-    if terminal >= 0.0:
-        segments[s, OUT_J] += loss
-    else:
-        segments[s, IN_J] -= loss
-    segments[s, PACK_J] = loss
+    """``sag.with_pack_losses`` on segment s of ``segments`` (``kernel_book.pack_loss``), in place."""
+    segments[s, OUT_J], segments[s, IN_J], segments[s, PACK_J] = pack_loss(segments[s, TIME], segments[s, OUT_J],
+                                                                           segments[s, IN_J], open_circuit, resistance,
+                                                                           auxiliary)
 
 
 @njit(inline=True)
 def _book_segment(totals, speeds, lengths, wheels, segments, s, auxiliary, inverter_efficiency, peak_power, peak_losses):
-    """Segment s (of ``wheels``, ``segments``) added to the run's sums; the peaks of power and losses with it."""
-    time = segments[s, TIME]
-    totals[TOTAL_TIME] += time
-    totals[TOTAL_OUT_J] += segments[s, OUT_J]
-    totals[TOTAL_IN_J] += segments[s, IN_J]
-    totals[TOTAL_DRAG_J] += segments[s, DRAG_J]
-    totals[DISTANCE] += lengths[s]
-    totals[FRICTION_TOTAL_J] += segments[s, FRICTION_J]
-    totals[REGENERATED_J] += segments[s, IN_J]
-    if not (math.isfinite(time) and time > 0):
-        return peak_power, peak_losses
-    battery = (segments[s, OUT_J] - segments[s, IN_J] - segments[s, PACK_J]) / time
+    """Segment s (of ``wheels``, ``segments``) added to the run's sums (``kernel_book.add_segment``); the new peaks."""
     shaft, force = 0.0, 0.0
     for w in range(4):
         shaft += wheels[s, 1, w] * wheels[s, 2, w]
         force += wheels[s, 0, w]
     shaft /= 60.0 / (2.0 * math.pi)
     wheel = force * (0.5 * (speeds[s] + speeds[s + 1]))
-    if battery > 0:
-        inverter = battery * (1.0 - inverter_efficiency)
-    else:
-        inverter = -battery * (1.0 / inverter_efficiency - 1.0)
-    motor = max(battery - shaft - inverter, 0.0)
-    power = battery + auxiliary
-    totals[DURATION] += time
-    totals[MOTOR_J] += motor * time
-    totals[INVERTER_J] += inverter * time
-    totals[GEAR_J] += abs(shaft - wheel) * time
-    totals[POWER_SQUARED_TIME] += power * power * time
-    totals[PACK_TOTAL_J] += segments[s, PACK_J]
-    return max(peak_power, power), max(peak_losses, motor + inverter)
+    return add_segment(totals, segments[s, TIME], segments[s, OUT_J], segments[s, IN_J], segments[s, DRAG_J], lengths[s],
+                       segments[s, FRICTION_J], segments[s, PACK_J], shaft, wheel, auxiliary, inverter_efficiency, peak_power,
+                       peak_losses)
 
 
 @njit

@@ -136,7 +136,10 @@ class LapSim(LapSimulator):
         return chosen
 
     def simulate(self, assembly: VehicleAssembly, events: Sequence[str] | None = None, *, traces: bool = False) -> CompetitionResult:
-        """Simulate the chosen events (all five when None) and score them."""
+        """Simulate the chosen events (all five when None) and score them.
+
+        Without ``traces`` the runs' per-segment records are left until read (their totals are the same).
+        """
         chosen = self._selected(events)
         self.warn_ignored(assembly)
         competition, refs = assembly.competition, assembly.competition.scoring
@@ -144,18 +147,19 @@ class LapSim(LapSimulator):
         results: dict[str, Any] = {}
         trace_map, lap_energy, loads = {}, None, {}
         if "acceleration" in chosen:
-            results["acceleration"], run = ev.acceleration(prepared.events, self.track("acceleration"), refs)
+            results["acceleration"], run = ev.acceleration(prepared.events, self.track("acceleration"), refs, record=traces)
             trace_map["acceleration"] = run.trace() if traces else None
             loads["acceleration"] = event_loads([(run_loads(prepared.vehicle, run), 1)])
         if "skidpad" in chosen:
             results["skidpad"], trace_map["skidpad"] = ev.skidpad(prepared.events, self.settings.skidpad_radius_m, refs,
                                                                        trace=traces)
         if "autocross" in chosen:
-            results["autocross"], run = ev.autocross(prepared.events, self.track("autocross", competition), refs)
+            results["autocross"], run = ev.autocross(prepared.events, self.track("autocross", competition), refs, record=traces)
             trace_map["autocross"] = run.trace() if traces else None
             loads["autocross"] = event_loads([(run_loads(prepared.vehicle, run), 1)])
         if "endurance" in chosen or "efficiency" in chosen:
-            outcome = ev.endurance(prepared.endurance, self.track("endurance", competition), self.settings, competition)
+            outcome = ev.endurance(prepared.endurance, self.track("endurance", competition), self.settings, competition,
+                                   record=traces)
             loads["endurance"] = self._endurance_loads(prepared.vehicle, outcome, competition)
             if "endurance" in chosen:
                 results["endurance"] = outcome.result
