@@ -21,10 +21,16 @@ def _weights(flat, at, n, value):
     if n == 1:
         return 0, 0, 0.0
     value = min(max(value, flat[at]), flat[at + n - 1])
-    i = 0  # searchsorted(axis, value, "left") - 1, clipped to [0, n - 2]
-    while i < n - 1 and flat[at + i] < value:
-        i += 1
-    i = min(max(i - 1, 0), n - 2)
+    # searchsorted(axis, value, "left") - 1, clipped to [0, n - 2]: the count of knots below value (at most
+    # n - 1: the clamp), by bisection (a walk from the first knot: the same count)
+    low, high = 0, n - 1  # the count is in [low, high]
+    while low < high:
+        middle = (low + high) >> 1
+        if flat[at + middle] < value:
+            low = middle + 1
+        else:
+            high = middle
+    i = min(max(low - 1, 0), n - 2)
     return i, i + 1, (value - flat[at + i]) / (flat[at + i + 1] - flat[at + i])
 
 

@@ -130,3 +130,21 @@ def test_simulate_without_traces_scores_what_it_scores_with_them(simulator, volt
     lean, traced = simulator.simulate(assembly), simulator.simulate(assembly, traces=True)
     assert lean.model_dump(exclude={"traces", "energy_per_lap_Wh"}) == traced.model_dump(exclude={"traces", "energy_per_lap_Wh"})
     assert traced.traces and not lean.traces
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_ride_height_axis_search_is_the_reference_search(seed):
+    """``kernel_aero._weights`` bisects the axis where it walked it: the same index and fraction as ``aero._axis_weights``."""
+    from evmdo_lapsim.aero import _axis_weights
+    from evmdo_lapsim.kernel_aero import _weights
+
+    rng = np.random.default_rng(seed)
+    for size in (1, 2, 3, 14, 21):
+        axis = np.cumsum(rng.uniform(0.5, 3.0, size)) - 4.0
+        values = np.concatenate([rng.uniform(axis[0] - 2.0, axis[-1] + 2.0, 200), axis, [axis[0] - 1.0, axis[-1] + 1.0]])
+        flat = np.concatenate([[99.0, -99.0], axis, [-99.0]])  # the axis at an offset inside a longer vector
+        index, fraction = _axis_weights(axis, values)
+        for value, expected_index, expected_fraction in zip(values, index, fraction):
+            low, high, got = _weights(flat, 2, size, float(value))
+            assert (low, got) == (expected_index, expected_fraction)
+            assert high == (0 if size == 1 else low + 1)
