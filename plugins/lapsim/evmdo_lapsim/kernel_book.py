@@ -85,14 +85,22 @@ def book_head(p, speeds, lengths, curvature, charge_power, sag, stop, totals, re
     open_circuit, resistance, auxiliary, inverter_efficiency = sag[0], sag[1], sag[2], sag[3]
     pack_on = sag[4] > 0.0
     peak_power, peak_losses = auxiliary, 0.0
+    # a segment driven as the one before it (a top-speed straight, an arc at its steady cap: the same mean
+    # speed, a_x and a_y) has its forces and battery power: they are functions of those three alone
+    state, state_speed = speed_state(p, 0.0), 0.0
+    forces, power, braking = segment_forces(p, state, 0.0, 0.0, 0.0, charge_power)
+    last_mean, last_ax, last_ay = math.nan, math.nan, math.nan
     for s in range(stop):
         start, end = speeds[s], speeds[s + 1]
         mean = 0.5 * (start + end)
         time = lengths[s] / mean if mean > 0 else math.inf
         ax = (end * end - start * start) / (2.0 * lengths[s])
         ay = mean * mean * curvature[s]
-        state = speed_state(p, mean)
-        forces, power, braking = segment_forces(p, state, mean, ax, ay, charge_power)
+        if not (mean == last_mean and ax == last_ax and ay == last_ay):
+            if mean != state_speed:
+                state, state_speed = speed_state(p, mean), mean
+            forces, power, braking = segment_forces(p, state, mean, ax, ay, charge_power)
+            last_mean, last_ax, last_ay = mean, ax, ay
         regenerated, shaft, force = 0.0, 0.0, 0.0
         for w in range(4):
             axle = 0 if w < 2 else 1
