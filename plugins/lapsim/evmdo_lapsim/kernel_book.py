@@ -87,8 +87,9 @@ def book_head(p, speeds, lengths, curvature, charge_power, sag, stop, totals, re
     peak_power, peak_losses = auxiliary, 0.0
     # a segment driven as the one before it (a top-speed straight, an arc at its steady cap: the same mean
     # speed, a_x and a_y) has its forces and battery power: they are functions of those three alone
-    state, state_speed = speed_state(p, 0.0), 0.0
-    forces, power, braking = segment_forces(p, state, 0.0, 0.0, 0.0, charge_power)
+    # (placeholders, set at the first segment: a second call of an inlined helper would compile its body twice)
+    state, state_speed = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), math.nan
+    forces, power, braking = (0.0, 0.0, 0.0, 0.0), 0.0, 0.0
     last_mean, last_ax, last_ay = math.nan, math.nan, math.nan
     for s in range(stop):
         start, end = speeds[s], speeds[s + 1]

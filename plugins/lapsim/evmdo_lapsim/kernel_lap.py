@@ -76,8 +76,12 @@ def steady_caps(capability, inverse_square, top_speed, curvature):
     """``node_caps(SteadyStateLimits.max_speed(curvature))``: the speed cap at each of the n+1 nodes."""
     count = curvature.size
     segment = np.empty(count)
+    magnitude, cap = math.nan, 0.0
     for s in range(count):
-        segment[s] = min(1.0 / math.sqrt(_interp_sorted(abs(curvature[s]), capability, inverse_square)), top_speed)
+        if abs(curvature[s]) != magnitude:  # an arc's segments share their curvature: its cap computed once
+            magnitude = abs(curvature[s])
+            cap = min(1.0 / math.sqrt(_interp_sorted(magnitude, capability, inverse_square)), top_speed)
+        segment[s] = cap
     caps = np.empty(count + 1)
     caps[0], caps[count] = segment[0], segment[count - 1]
     for s in range(1, count):

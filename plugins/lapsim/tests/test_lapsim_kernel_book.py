@@ -148,3 +148,18 @@ def test_the_ride_height_axis_search_is_the_reference_search(seed):
             low, high, got = _weights(flat, 2, size, float(value))
             assert (low, got) == (expected_index, expected_fraction)
             assert high == (0 if size == 1 else low + 1)
+
+
+def test_steady_caps_computed_once_per_arc_are_every_segments_own(simulator):
+    """``kernel_lap.steady_caps`` computes an arc's cap once for its segments: the same caps as segment by segment."""
+    import math
+
+    prepared = Prepared(baseline_assembly(), simulator.settings, True, lazy=True)
+    capability, inverse_square = kernel._steady_arrays(prepared.endurance.steady)
+    top = float(prepared.endurance.steady.top_speed_mps)
+    for name in ("autocross", "endurance", "acceleration"):
+        curvature = np.ascontiguousarray(simulator.track(name).curvature_1pm, dtype=float)
+        assert name == "acceleration" or np.any(curvature[1:] == curvature[:-1])  # arcs: repeated curvatures to reuse
+        per_segment = np.array([min(1.0 / math.sqrt(kl._interp_sorted(abs(k), capability, inverse_square)), top) for k in curvature])
+        expected = np.concatenate([[per_segment[0]], np.minimum(per_segment[:-1], per_segment[1:]), [per_segment[-1]]])
+        assert np.array_equal(kl.steady_caps(capability, inverse_square, top, curvature), expected)
