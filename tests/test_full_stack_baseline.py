@@ -1,25 +1,26 @@
 """The thesis baseline through the whole stack (every plugin, the core's assembly, the CLI).
 
 `evmdo lapsim examples/baseline.yaml --json` must reproduce the thesis baseline within the
-lapsim issue's calibration targets (FACTS.md, tables 5.5, 5.8, 5.9).
+lapsim issue's calibration targets (FACTS.md, tables 5.5, 5.8, 5.9). The command runs in this process,
+with the installed plugins (its output is the claim; the process boundary, only JSON on stdout and one
+error line from a real process, is tests/test_cli.py's and test_lapsim_competition.py's).
 """
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+
+from evmdo_test_support.in_process import run_in_process
 
 BASELINE = Path(__file__).resolve().parents[1] / "examples" / "baseline.yaml"
 
 
 @pytest.fixture(scope="module")
 def result():
-    completed = subprocess.run([sys.executable, "-m", "evmdo.cli.main", "lapsim", str(BASELINE), "--json"],
-                               capture_output=True, text=True, timeout=300)
-    assert completed.returncode == 0, completed.stderr
-    return json.loads(completed.stdout)
+    code, out, err = run_in_process("lapsim", str(BASELINE), "--json")
+    assert code == 0, err
+    return json.loads(out)
 
 
 def test_track_independent_events_within_one_percent(result):
