@@ -6,10 +6,10 @@ same formats everywhere and every raster figure is sharp enough to project in a 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Hashable, Sequence
 from functools import cache
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from .errors import InputError
 
@@ -24,7 +24,11 @@ PNG_COMPRESS_LEVEL = 3
 BASELINE_COLOUR = "#7f7f7f"
 OPTIMUM_COLOUR = "#1f77b4"
 
-
+Parts = TypeVar("Parts")
+#: Whether :func:`reused_figure` keeps figures for the next one of their kind (tests switch it off
+#: to draw the reference: a fresh figure for every call)
+REUSE_FIGURES = True
+_KEPT_FIGURES: dict[Hashable, Any] = {}
 
 @cache
 def pyplot():
@@ -45,6 +49,42 @@ def pyplot():
                          # the texts the PNG draws (at 100 dpi it measured them once more, at another size)
                          "figure.dpi": RASTER_DPI})
     return plt
+
+
+def reused_figure(kind: Hashable, build: Callable[[], Parts]) -> Parts:
+    """The figure of ``kind`` this process built before (its axes, labels and fixed artists, from
+    ``build()``), else a new one: the caller then sets the data and texts that change.
+
+    A sweep's member reports and a report's figures of one kind (the speed difference of each event)
+    have the same axes, labels and legends: building them once saves a new figure's axes, its ticks
+    (each tick is four artists, copied from the axis' first) and its fixed artists, a third of such a
+    figure's cost. ``kind`` must name everything ``build`` depends on. The caller resets what the last
+    one changed (:func:`reset_layout`, ``relim``), so the file is byte for byte the fresh figure's (tested).
+    """
+    if not REUSE_FIGURES:
+        return build()
+    if kind not in _KEPT_FIGURES:
+        _KEPT_FIGURES[kind] = build()
+    return _KEPT_FIGURES[kind]
+
+
+def new_figure(**subplots: Any):
+    """A figure outside pyplot's registry (it stays alive while a caller keeps it) and its axes:
+    ``plt.subplots``' figure, drawn the same, with the house style."""
+    from matplotlib.figure import Figure
+
+    pyplot()  # the house style, before the figure reads it
+    figsize = subplots.pop("figsize", None)
+    figure = Figure(figsize=figsize)
+    return figure, figure.subplots(**subplots)
+
+
+def reset_layout(figure) -> None:
+    """Back to a new figure's subplot parameters, so that ``tight_layout`` starts where a fresh figure's does."""
+    import matplotlib
+
+    figure.subplots_adjust(**{side: matplotlib.rcParams[f"figure.subplot.{side}"]
+                              for side in ("left", "right", "bottom", "top", "wspace", "hspace")})
 
 
 def __getattr__(name: str) -> Any:

@@ -9,7 +9,16 @@ import numpy as np
 from matplotlib.ticker import MaxNLocator
 
 from ..contracts import EVENTS
-from ..plotting import BASELINE_COLOUR, DEFAULT_FORMATS, OPTIMUM_COLOUR, pyplot, save_figure
+from ..plotting import (
+    BASELINE_COLOUR,
+    DEFAULT_FORMATS,
+    OPTIMUM_COLOUR,
+    new_figure,
+    pyplot,
+    reset_layout,
+    reused_figure,
+    save_figure,
+)
 
 plt = pyplot()  # the house style from the first figure on (importing matplotlib.pyplot here would skip it)
 
@@ -68,9 +77,25 @@ def score_bars(baseline: dict, best: dict, directory: Path, formats: Sequence[st
     return save_figure(figure, directory, "scores", formats)
 
 
+def _speed_difference_figure():
+    """One speed-difference figure's fixed parts: axes, labels, grid, the zero line, the traces' lines."""
+    figure, (top, bottom) = new_figure(nrows=2, ncols=1, figsize=(8, 5), sharex=True,
+                                       gridspec_kw={"height_ratios": [2, 1]})
+    baseline_line, = top.plot([], [], color=BASELINE_COLOUR, lw=2.6, alpha=0.6, label="baseline")
+    optimum_line, = top.plot([], [], color=OPTIMUM_COLOUR, lw=1.1, label="optimum")
+    top.set_ylabel("speed, km/h")
+    top.legend(loc="lower right")
+    top.grid(alpha=0.3)
+    bottom.axhline(0, color="k", lw=0.5)
+    bottom.set_ylabel("difference, km/h")
+    bottom.set_xlabel("distance, m")
+    return figure, top, bottom, baseline_line, optimum_line, []
+
+
 def speed_differences(baseline, optimum, directory: Path, formats: Sequence[str] = DEFAULT_FORMATS) -> list[Path]:
     """Optimum minus baseline speed along each track, like the thesis's figures 5.1-5.4; the
-    first file of each event comes first, then its other formats."""
+    first file of each event comes first, then its other formats. The events' figures are one
+    figure, its data replaced (:func:`evmdo.plotting.reused_figure`)."""
     written = []
     for event, base in (baseline.traces or {}).items():
         other = (optimum.traces or {}).get(event)
@@ -80,21 +105,22 @@ def speed_differences(baseline, optimum, directory: Path, formats: Sequence[str]
             continue                                                        # a table row, not a trace
         distance = np.asarray(base.distance_m)
         difference = np.interp(distance, other.distance_m, other.speed_mps) - np.asarray(base.speed_mps)
-        figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
-        top.plot(distance, np.asarray(base.speed_mps) * 3.6, color=BASELINE_COLOUR, lw=2.6, alpha=0.6, label="baseline")
-        top.plot(other.distance_m, np.asarray(other.speed_mps) * 3.6, color=OPTIMUM_COLOUR, lw=1.1, label="optimum")
-        top.set_ylabel("speed, km/h")
-        top.legend(loc="lower right")
-        top.grid(alpha=0.3)
-        bottom.fill_between(distance, difference * 3.6, 0, where=difference >= 0, color="tab:green", alpha=0.6,
-                            label="optimum faster")
-        bottom.fill_between(distance, difference * 3.6, 0, where=difference < 0, color="tab:red", alpha=0.6,
-                            label="optimum slower")
-        bottom.axhline(0, color="k", lw=0.5)
-        bottom.set_ylabel("difference, km/h")
-        bottom.set_xlabel("distance, m")
+        figure, top, bottom, baseline_line, optimum_line, fills = reused_figure("speed_difference", _speed_difference_figure)
+        baseline_line.set_data(distance, np.asarray(base.speed_mps) * 3.6)
+        optimum_line.set_data(np.asarray(other.distance_m), np.asarray(other.speed_mps) * 3.6)
+        for fill in fills:  # the last event's
+            fill.remove()
+        top.relim()
+        bottom.relim()  # the zero line's limits; the new fills add theirs
+        fills[:] = [bottom.fill_between(distance, difference * 3.6, 0, where=difference >= 0, color="tab:green",
+                                        alpha=0.6, label="optimum faster"),
+                    bottom.fill_between(distance, difference * 3.6, 0, where=difference < 0, color="tab:red",
+                                        alpha=0.6, label="optimum slower")]
         bottom.legend(loc="lower right", fontsize=8)
         top.set_title(f"{event}: speed along the course, optimum against baseline")
+        top.autoscale_view()
+        bottom.autoscale_view()
+        reset_layout(figure)
         figure.tight_layout()
         written += save_figure(figure, directory, f"speed_difference_{event}", formats)
     return written
