@@ -5,6 +5,7 @@ Figures are saved by :func:`evmdo.plotting.save_figure` in the formats asked for
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -13,7 +14,7 @@ import numpy as np
 from matplotlib.colors import Normalize
 
 from evmdo.contracts import CompetitionResult, Trace
-from evmdo.plotting import DEFAULT_FORMATS, pyplot, save_figure
+from evmdo.plotting import DEFAULT_FORMATS, new_figure, pyplot, reset_layout, reused_figure, save_figure
 
 from .envelope import Performance
 from .tracks import Track, plot_track
@@ -53,37 +54,75 @@ def _lap_speed_on_track(trace: Trace, track: Track) -> np.ndarray:
     return np.interp(track.node_distance_m, distance[lap] - start, speed[lap])
 
 
-def course_speed(name: str, trace: Trace, track: Track | None, directory: Path, formats: Sequence[str]) -> list[Path]:
-    """Speed against distance with its limits and, beside it, the course coloured by the same speed scale."""
-    distance, speed_kmh = np.asarray(trace.distance_m), TO_KMH * np.asarray(trace.speed_mps)
-    if not isinstance(track, Track):  # a course without geometry (a test's synthetic lap) has no map
-        track = None
+def _course_figure(track: Track | None, lap_length: float, laps: int, steady: bool, braking: bool):
+    """A course figure's fixed parts: the axes, the limits' and the speed's lines, the lap marks, the
+    legend and, for a course with geometry, its map and colour bar (coloured afresh by each call)."""
     if track is None:
-        figure, trace_axes = plt.subplots(figsize=(10, 4.2))
+        figure, trace_axes = new_figure(figsize=(10, 4.2))
     else:
-        figure, (trace_axes, map_axes) = plt.subplots(1, 2, figsize=(14, 5.2), gridspec_kw={"width_ratios": [1.6, 1]})
-    _envelopes(trace_axes, trace, distance)
-    trace_axes.plot(distance, speed_kmh, color="tab:blue", lw=1.6, label="simulated speed")
-    lap_length = track.length_m if track is not None and track.closed else distance[-1]
-    laps = max(1, round(distance[-1] / lap_length))
+        figure, (trace_axes, map_axes) = new_figure(ncols=2, figsize=(14, 5.2), gridspec_kw={"width_ratios": [1.6, 1]})
+    lines = {}
+    if steady:
+        lines["steady"], = trace_axes.plot([], [], color="0.7", lw=1, label="cornering limit (steady state on each curve)")
+    if braking:
+        lines["braking"], = trace_axes.plot([], [], color="tab:orange", lw=1, ls="--",
+                                            label="braking limit (brake in time for the next curve)")
+    lines["speed"], = trace_axes.plot([], [], color="tab:blue", lw=1.6, label="simulated speed")
     for lap in range(1, laps):  # the endurance trace is a standing lap followed by a running lap
         trace_axes.axvline(lap * lap_length, color="0.3", lw=0.8, ls=":")
         trace_axes.text(lap * lap_length, 2, f" lap {lap + 1}: running start", fontsize=8, color="0.3")
+    trace_axes.set(xlabel="distance, m", ylabel="speed, km/h")
+    trace_axes.legend(loc="upper center", fontsize=8, ncol=3, frameon=False)
+    trace_axes.grid(alpha=0.3)
+    colours = None
+    if track is not None:
+        placeholder = np.zeros(track.n_segments)  # coloured by each call's speeds (its own colour scale)
+        plot_track(track, placeholder, label="speed, km/h", ax=map_axes, cmap=SPEED_COLOURS, norm=Normalize(0.0, 1.0))
+        colours = map_axes.collections[-1]
+        which = "running lap" if laps > 1 else "the run"
+        map_axes.set_title(f"{track.name} ({track.length_m:.0f} m)\ncoloured by speed, {which}", fontsize=10)
+    return figure, trace_axes, lines, colours
+
+
+def _geometry_key(track: Track | None) -> tuple | None:
+    """What a course's map is drawn from: its name, stand-in mark, closure and centreline, by content."""
+    if track is None:
+        return None
+    x, y = track.centreline()
+    digest = hashlib.blake2b(np.ascontiguousarray(x).tobytes() + np.ascontiguousarray(y).tobytes(), digest_size=16)
+    return track.name, track.is_stand_in, track.closed, float(track.length_m), digest.hexdigest()
+
+
+def course_speed(name: str, trace: Trace, track: Track | None, directory: Path, formats: Sequence[str]) -> list[Path]:
+    """Speed against distance with its limits and, beside it, the course coloured by the same speed scale.
+    Courses of one geometry share one figure, its data replaced (:func:`evmdo.plotting.reused_figure`)."""
+    distance, speed_kmh = np.asarray(trace.distance_m), TO_KMH * np.asarray(trace.speed_mps)
+    if not isinstance(track, Track):  # a course without geometry (a test's synthetic lap) has no map
+        track = None
+    lap_length = track.length_m if track is not None and track.closed else distance[-1]
+    laps = max(1, round(distance[-1] / lap_length))
+    steady, braking = bool(trace.steady_state_speed_mps), bool(trace.braking_speed_mps)
+    kind = ("course_speed", _geometry_key(track), float(lap_length), laps, steady, braking)
+    figure, trace_axes, lines, colours = reused_figure(
+        kind, lambda: _course_figure(track, float(lap_length), laps, steady, braking))
+    if steady:
+        lines["steady"].set_data(distance, TO_KMH * np.asarray(trace.steady_state_speed_mps))
+    if braking:
+        lines["braking"].set_data(distance, TO_KMH * np.asarray(trace.braking_speed_mps))
+    lines["speed"].set_data(distance, speed_kmh)
+    trace_axes.relim()
+    trace_axes.autoscale_view()
     segment = np.diff(distance)
     time_s = float(np.sum(2.0 * segment / np.maximum(speed_kmh[1:] + speed_kmh[:-1], 1e-9) * TO_KMH))
     title = (f"{name}: {time_s:.2f} s over {distance[-1]:.0f} m ({laps} lap{'s' if laps > 1 else ''}), "
              f"mean {speed_kmh.mean():.1f} km/h, top {speed_kmh.max():.1f} km/h")
-    trace_axes.set(xlabel="distance, m", ylabel="speed, km/h")
     trace_axes.set_title(title, fontsize=11)
     trace_axes.set_ylim(0, max(speed_kmh.max(), 1.0) * 1.32)
-    trace_axes.legend(loc="upper center", fontsize=8, ncol=3, frameon=False)
-    trace_axes.grid(alpha=0.3)
     if track is not None:
         lap_kmh = TO_KMH * _lap_speed_on_track(trace, track)
-        norm = Normalize(vmin=float(lap_kmh.min()), vmax=float(lap_kmh.max()))
-        plot_track(track, lap_kmh, label="speed, km/h", ax=map_axes, cmap=SPEED_COLOURS, norm=norm)
-        which = "running lap" if laps > 1 else "the run"
-        map_axes.set_title(f"{track.name} ({track.length_m:.0f} m)\ncoloured by speed, {which}", fontsize=10)
+        colours.set_array(0.5 * (lap_kmh[1:] + lap_kmh[:-1]))  # each segment by its nodes' mean, as plot_track
+        colours.set_clim(float(lap_kmh.min()), float(lap_kmh.max()))  # its colour bar follows
+    reset_layout(figure)
     figure.tight_layout()
     return save_figure(figure, directory, f"speed_{name}", formats)
 
