@@ -23,56 +23,89 @@ from ..plotting import (
 plt = pyplot()  # the house style from the first figure on (importing matplotlib.pyplot here would skip it)
 
 
+def _convergence_figure(baseline: bool):
+    """The convergence figure's fixed parts: the axes, the evaluations' and the best's lines, the baseline's."""
+    figure, axis = new_figure(figsize=(7, 4))
+    points, = axis.plot([], [], "o", ms=3, alpha=0.6, color=BASELINE_COLOUR, label="feasible evaluation")
+    best_line, = axis.plot([], [], "-", lw=2, color=OPTIMUM_COLOUR, label="best feasible so far")
+    baseline_line = axis.axhline(0.0, color="tab:orange", ls="--", lw=1.2) if baseline else None
+    axis.xaxis.set_major_locator(MaxNLocator(integer=True))
+    axis.set_xlabel("evaluation number")
+    axis.set_ylabel("objective, points")
+    axis.grid(alpha=0.3)
+    return figure, axis, points, best_line, baseline_line, []
+
+
 def convergence(rows: list[dict], directory: Path, formats: Sequence[str] = DEFAULT_FORMATS,
                 title: str = "Convergence", baseline_objective: float | None = None) -> list[Path]:
-    """Score of every evaluation, the best feasible score so far and, when given, the baseline's."""
+    """Score of every evaluation, the best feasible score so far and, when given, the baseline's (one
+    figure per process, its data replaced: :func:`evmdo.plotting.reused_figure`)."""
     scores = np.array([r["score"] if r["feasible"] and r["score"] is not None else np.nan for r in rows], dtype=float)
     best = np.fmax.accumulate(np.nan_to_num(scores, nan=-np.inf)) if scores.size else np.array([])
     evaluations = np.arange(1, scores.size + 1)
-    figure, axis = plt.subplots(figsize=(7, 4))
-    axis.plot(evaluations, scores, "o", ms=3, alpha=0.6, color=BASELINE_COLOUR, label="feasible evaluation")
-    axis.plot(evaluations, np.where(np.isfinite(best), best, np.nan), "-", lw=2, color=OPTIMUM_COLOUR,
-              label="best feasible so far")
-    if baseline_objective is not None:
-        axis.axhline(baseline_objective, color="tab:orange", ls="--", lw=1.2,
-                     label=f"baseline vehicle ({baseline_objective:.2f} points)")
+    figure, axis, points, best_line, baseline_line, notes = reused_figure(
+        ("convergence", baseline_objective is not None), lambda: _convergence_figure(baseline_objective is not None))
+    points.set_data(evaluations, scores)
+    best_line.set_data(evaluations, np.where(np.isfinite(best), best, np.nan))
+    if baseline_line is not None:
+        baseline_line.set_ydata([baseline_objective, baseline_objective])
+        baseline_line.set_label(f"baseline vehicle ({baseline_objective:.2f} points)")
+    for note in notes:  # the last run's
+        note.remove()
+    notes.clear()
+    axis.relim()
+    axis.set_autoscaley_on(True)  # the last run's zoom is not this one's
+    axis.autoscale_view()
     finite = best[np.isfinite(best)]
     if finite.size:  # zoom on the climb of the best; far-off points (e.g. an unfinished endurance) drop out
         low = min(finite[0], baseline_objective) if baseline_objective is not None else finite[0]
         span = max(finite[-1] - low, 1.0)
         axis.set_ylim(low - 0.5 * span, finite[-1] + 0.3 * span)
-        axis.annotate(f"best {finite[-1]:.2f} points", (evaluations[-1], finite[-1]), xytext=(-8, 8),
-                      textcoords="offset points", ha="right", color=OPTIMUM_COLOUR)
+        notes.append(axis.annotate(f"best {finite[-1]:.2f} points", (evaluations[-1], finite[-1]), xytext=(-8, 8),
+                                   textcoords="offset points", ha="right", color=OPTIMUM_COLOUR))
     infeasible = int(np.isnan(scores).sum())
     axis.set_title(title)
-    axis.text(0.01, 0.98, f"{scores.size} evaluations, {infeasible} infeasible or failed", transform=axis.transAxes,
-              va="top", fontsize=9, color="0.3")
-    axis.xaxis.set_major_locator(MaxNLocator(integer=True))
-    axis.set_xlabel("evaluation number")
-    axis.set_ylabel("objective, points")
+    notes.append(axis.text(0.01, 0.98, f"{scores.size} evaluations, {infeasible} infeasible or failed",
+                           transform=axis.transAxes, va="top", fontsize=9, color="0.3"))
     axis.legend(loc="lower right")
-    axis.grid(alpha=0.3)
+    reset_layout(figure)
     figure.tight_layout()
     return save_figure(figure, directory, "convergence", formats)
 
 
-def score_bars(baseline: dict, best: dict, directory: Path, formats: Sequence[str] = DEFAULT_FORMATS) -> list[Path]:
-    """Points of each event, baseline beside optimum, each bar labelled with its value."""
-    events = [e for e in EVENTS if e in baseline["events"]]
+def _score_figure(events: tuple[str, ...]):
+    """The score figure's fixed parts for one list of events: the axes, the bars (heights set by each call)."""
     positions = np.arange(len(events))
-    figure, axis = plt.subplots(figsize=(7.5, 4.2))
-    for offset, result, label, colour in ((-0.2, baseline, "baseline", BASELINE_COLOUR),
-                                          (0.2, best, "optimum", OPTIMUM_COLOUR)):
-        points = [result["events"].get(e, {}).get("score", np.nan) for e in events]
-        bars = axis.bar(positions + offset, points, 0.4, label=f"{label} ({result['total_score']:.1f} total)",
-                        color=colour)
-        axis.bar_label(bars, fmt="%.1f", padding=2, fontsize=8)
+    figure, axis = new_figure(figsize=(7.5, 4.2))
+    bars = [axis.bar(positions + offset, np.zeros(len(events)), 0.4, color=colour)
+            for offset, colour in ((-0.2, BASELINE_COLOUR), (0.2, OPTIMUM_COLOUR))]
     axis.set_xticks(positions, events)
     axis.set_ylabel("points")
     axis.set_title("Points per event, baseline against optimum")
     axis.margins(y=0.12)
-    axis.legend(loc="upper left")
     axis.grid(axis="y", alpha=0.3)
+    return figure, axis, bars, []
+
+
+def score_bars(baseline: dict, best: dict, directory: Path, formats: Sequence[str] = DEFAULT_FORMATS) -> list[Path]:
+    """Points of each event, baseline beside optimum, each bar labelled with its value (one figure per
+    list of events and process, its data replaced: :func:`evmdo.plotting.reused_figure`)."""
+    events = tuple(e for e in EVENTS if e in baseline["events"])
+    figure, axis, bars, notes = reused_figure(("scores", events), lambda: _score_figure(events))
+    for note in notes:  # the last report's bar labels
+        note.remove()
+    notes.clear()
+    for container, result, label in zip(bars, (baseline, best), ("baseline", "optimum")):
+        points = np.array([result["events"].get(e, {}).get("score", np.nan) for e in events], dtype=float)
+        for bar, height in zip(container.patches, points):
+            bar.set_height(height)
+        container.datavalues = points
+        container.set_label(f"{label} ({result['total_score']:.1f} total)")
+        notes += axis.bar_label(container, fmt="%.1f", padding=2, fontsize=8)
+    axis.relim()
+    axis.autoscale_view()
+    axis.legend(loc="upper left")
+    reset_layout(figure)
     figure.tight_layout()
     return save_figure(figure, directory, "scores", formats)
 

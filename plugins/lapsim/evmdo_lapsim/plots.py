@@ -127,18 +127,32 @@ def course_speed(name: str, trace: Trace, track: Track | None, directory: Path, 
     return save_figure(figure, directory, f"speed_{name}", formats)
 
 
-def acceleration_run(trace: Trace, time_s: float | None, directory: Path, formats: Sequence[str]) -> list[Path]:
-    """Speed over the 75 m straight with the finish time and speed written on it."""
-    distance, speed_kmh = np.asarray(trace.distance_m), TO_KMH * np.asarray(trace.speed_mps)
-    figure, axes = plt.subplots(figsize=(8, 4))
-    axes.plot(distance, speed_kmh, color="tab:blue", lw=1.8, label="simulated speed")
-    axes.plot(distance[-1], speed_kmh[-1], "o", color="tab:red")
-    finish = f"finish: {speed_kmh[-1]:.1f} km/h" + (f" after {time_s:.3f} s" if time_s is not None else "")
-    axes.annotate(finish, (distance[-1], speed_kmh[-1]), xytext=(-10, -18), textcoords="offset points", ha="right")
+def _acceleration_figure():
+    figure, axes = new_figure(figsize=(8, 4))
+    speed_line, = axes.plot([], [], color="tab:blue", lw=1.8, label="simulated speed")
+    finish_point, = axes.plot([], [], "o", color="tab:red")
     axes.set(xlabel="distance, m", ylabel="speed, km/h", title="acceleration: standing start over the straight")
-    axes.set_ylim(0, speed_kmh.max() * 1.15)
     axes.grid(alpha=0.3)
     axes.legend(loc="upper left", fontsize=8)
+    return figure, axes, speed_line, finish_point, []
+
+
+def acceleration_run(trace: Trace, time_s: float | None, directory: Path, formats: Sequence[str]) -> list[Path]:
+    """Speed over the 75 m straight with the finish time and speed written on it (one figure per
+    process, its data replaced: :func:`evmdo.plotting.reused_figure`)."""
+    distance, speed_kmh = np.asarray(trace.distance_m), TO_KMH * np.asarray(trace.speed_mps)
+    figure, axes, speed_line, finish_point, notes = reused_figure("speed_acceleration", _acceleration_figure)
+    speed_line.set_data(distance, speed_kmh)
+    finish_point.set_data([distance[-1]], [speed_kmh[-1]])
+    for note in notes:  # the last run's
+        note.remove()
+    finish = f"finish: {speed_kmh[-1]:.1f} km/h" + (f" after {time_s:.3f} s" if time_s is not None else "")
+    notes[:] = [axes.annotate(finish, (distance[-1], speed_kmh[-1]), xytext=(-10, -18), textcoords="offset points",
+                              ha="right")]
+    axes.relim()
+    axes.autoscale_view()
+    axes.set_ylim(0, speed_kmh.max() * 1.15)
+    reset_layout(figure)
     figure.tight_layout()
     return save_figure(figure, directory, "speed_acceleration", formats)
 

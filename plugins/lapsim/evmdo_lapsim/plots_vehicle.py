@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from evmdo.contracts import SkidpadResult, Trace
-from evmdo.plotting import pyplot, save_figure
+from evmdo.plotting import new_figure, pyplot, reset_layout, reused_figure, save_figure
 
 from .envelope import Performance
 from .plots import PlotInputs
@@ -48,47 +48,78 @@ def _course_speeds(traces: Mapping[str, Trace]) -> np.ndarray:
     return np.concatenate(courses)
 
 
-def gg_diagram(traces: Mapping[str, Trace], inputs: PlotInputs | None, directory: Path,
-               formats: Sequence[str]) -> list[Path]:
-    """Longitudinal against lateral acceleration of every event, inside the car's envelope."""
-    figure, axes = plt.subplots(figsize=(7.5, 8.6))
-    if inputs is not None:
-        speeds = np.percentile(_course_speeds(traces), ENVELOPE_SPEED_PERCENTILES)
-        for speed, name, shade, style in zip(speeds, ENVELOPE_NAMES, ("0.6", "0.15", "0.4"), (":", "-", "--")):
-            lateral, longitudinal = friction_envelope(inputs.performance, float(speed))
-            axes.plot(lateral, longitudinal, color=shade, ls=style, lw=1.4,
-                      label=f"car's limit at {speed * 3.6:.0f} km/h ({name} course speed)")
-    for name, trace in traces.items():  # courses first, the single-manoeuvre events drawn on top
-        if name in COURSE_STYLE and trace.ax_mps2 and trace.ay_mps2:
-            colour, size, alpha = COURSE_STYLE[name]
-            axes.scatter(np.asarray(trace.ay_mps2) / STANDARD_GRAVITY, np.asarray(trace.ax_mps2) / STANDARD_GRAVITY,
-                         s=size, alpha=alpha, color=colour, label=name, zorder=2,
-                         rasterized=True)  # thousands of points: a bitmap layer keeps the SVG and PDF small
-    for name, (colour, marker, size) in EVENT_MARKERS.items():
-        event = traces.get(name)
-        if event is not None and event.ax_mps2 and event.ay_mps2:
-            every = max(1, len(event.ax_mps2) // MARKERS_PER_EVENT)
-            axes.scatter(np.asarray(event.ay_mps2)[::every] / STANDARD_GRAVITY,
-                         np.asarray(event.ax_mps2)[::every] / STANDARD_GRAVITY,
-                         s=size, marker=marker, color=colour, edgecolor="k", linewidth=0.4, label=name, zorder=3)
+def _gg_figure(envelopes: int, courses: tuple[str, ...], events: tuple[str, ...]):
+    """A g-g diagram's fixed parts: its envelopes' lines, the events' point sets (filled by each call), the axes."""
+    figure, axes = new_figure(figsize=(7.5, 8.6))
+    lines = [axes.plot([], [], color=shade, ls=style, lw=1.4)[0]
+             for shade, style in list(zip(("0.6", "0.15", "0.4"), (":", "-", "--")))[:envelopes]]
+    points = {}
+    for name in courses:  # courses first, the single-manoeuvre events drawn on top
+        colour, size, alpha = COURSE_STYLE[name]
+        points[name] = axes.scatter([], [], s=size, alpha=alpha, color=colour, label=name, zorder=2,
+                                    rasterized=True)  # thousands of points: a bitmap layer keeps the SVG and PDF small
+    for name in events:
+        colour, marker, size = EVENT_MARKERS[name]
+        points[name] = axes.scatter([], [], s=size, marker=marker, color=colour, edgecolor="k", linewidth=0.4,
+                                    label=name, zorder=3)
     axes.axhline(0, color="0.6", lw=0.5)
     axes.axvline(0, color="0.6", lw=0.5)
     axes.set(xlabel="lateral acceleration, g", ylabel="longitudinal acceleration, g (+ driving, - braking)",
              title="g-g diagram: every event inside the car's limits")
     axes.set_aspect("equal", adjustable="datalim")
     axes.grid(alpha=0.3)
+    return figure, axes, lines, points
+
+
+def gg_diagram(traces: Mapping[str, Trace], inputs: PlotInputs | None, directory: Path,
+               formats: Sequence[str]) -> list[Path]:
+    """Longitudinal against lateral acceleration of every event, inside the car's envelope (one figure
+    per set of events and process, its data replaced: :func:`evmdo.plotting.reused_figure`)."""
+    courses = tuple(n for n, t in traces.items() if n in COURSE_STYLE and t.ax_mps2 and t.ay_mps2)
+    events = tuple(n for n in EVENT_MARKERS if (e := traces.get(n)) is not None and e.ax_mps2 and e.ay_mps2)
+    speeds = [] if inputs is None else np.percentile(_course_speeds(traces), ENVELOPE_SPEED_PERCENTILES)
+    figure, axes, lines, points = reused_figure(("gg_diagram", len(speeds), courses, events),
+                                                lambda: _gg_figure(len(speeds), courses, events))
+    for line, speed, name in zip(lines, speeds, ENVELOPE_NAMES):
+        assert inputs is not None
+        line.set_data(*friction_envelope(inputs.performance, float(speed)))
+        line.set_label(f"car's limit at {speed * 3.6:.0f} km/h ({name} course speed)")
+    for name in courses:
+        trace = traces[name]
+        points[name].set_offsets(np.column_stack([np.asarray(trace.ay_mps2), np.asarray(trace.ax_mps2)]) / STANDARD_GRAVITY)
+    for name in events:
+        event = traces[name]
+        every = max(1, len(event.ax_mps2) // MARKERS_PER_EVENT)
+        points[name].set_offsets(np.column_stack([np.asarray(event.ay_mps2)[::every],
+                                                  np.asarray(event.ax_mps2)[::every]]) / STANDARD_GRAVITY)
+    axes.relim()
+    axes.autoscale_view()
     legend = axes.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=2, frameon=False)
     for handle in legend.legend_handles:  # legend markers one size, whatever the points' sizes
         if handle is not None and hasattr(handle, "set_sizes"):
             handle.set_sizes([30])
             handle.set_alpha(1.0)
+    reset_layout(figure)
     figure.tight_layout()
     return save_figure(figure, directory, "gg_diagram", formats)
 
 
+def _skidpad_figure(radius_m: float):
+    figure, axes = new_figure(figsize=(8, 4.6))
+    capability, = axes.plot([], [], color="tab:blue", lw=2, label="car's steady-state lateral capability")
+    demand, = axes.plot([], [], color="tab:orange", lw=1.5, ls="--", label=f"needed on the r = {radius_m:g} m circle (v\u00b2/r)")
+    point, = axes.plot([], [], "o", color="tab:red", ms=9, zorder=3)
+    axes.set(xlabel="speed, km/h", ylabel="lateral acceleration, g",
+             title="skid pad: the fastest speed the car can hold on the circle")
+    axes.grid(alpha=0.3)
+    axes.legend(loc="upper left", fontsize=8)
+    return figure, axes, (capability, demand, point), []
+
+
 def skidpad_point(result: SkidpadResult, inputs: PlotInputs, directory: Path, formats: Sequence[str]) -> list[Path]:
     """Where the skid-pad speed comes from: the car's steady-state lateral capability against speed
-    meets the lateral acceleration the circle asks for at that speed."""
+    meets the lateral acceleration the circle asks for at that speed (one figure per circle and
+    process, its data replaced: :func:`evmdo.plotting.reused_figure`)."""
     steady = inputs.performance.steady
     speed = np.asarray(steady.speed_mps)
     usable = (speed > 0) & (np.asarray(steady.lateral_capability_mps2) >= 0)
@@ -96,57 +127,23 @@ def skidpad_point(result: SkidpadResult, inputs: PlotInputs, directory: Path, fo
     speed_kmh = speed[usable] * 3.6
     demand_g = (speed[usable] ** 2 / inputs.skidpad_radius_m) / STANDARD_GRAVITY
     lateral_g = (result.speed_kmh / 3.6) ** 2 / inputs.skidpad_radius_m / STANDARD_GRAVITY
-    figure, axes = plt.subplots(figsize=(8, 4.6))
-    axes.plot(speed_kmh, capability_g, color="tab:blue", lw=2, label="car's steady-state lateral capability")
-    axes.plot(speed_kmh, demand_g, color="tab:orange", lw=1.5, ls="--",
-              label=f"needed on the r = {inputs.skidpad_radius_m:g} m circle (v\u00b2/r)")
-    axes.plot(result.speed_kmh, lateral_g, "o", color="tab:red", ms=9, zorder=3)
-    axes.annotate(f"skid pad: {result.speed_kmh:.1f} km/h held constant\n{lateral_g:.2f} g lateral, "
-                  f"lap {result.time_s:.3f} s", (result.speed_kmh, lateral_g), xytext=(18, -34),
-                  textcoords="offset points", arrowprops={"arrowstyle": "->"}, fontsize=9)
+    figure, axes, (capability, demand, point), notes = reused_figure(
+        ("skidpad", inputs.skidpad_radius_m), lambda: _skidpad_figure(inputs.skidpad_radius_m))
+    capability.set_data(speed_kmh, capability_g)
+    demand.set_data(speed_kmh, demand_g)
+    point.set_data([result.speed_kmh], [lateral_g])
+    for note in notes:  # the last car's
+        note.remove()
+    notes[:] = [axes.annotate(f"skid pad: {result.speed_kmh:.1f} km/h held constant\n{lateral_g:.2f} g lateral, "
+                              f"lap {result.time_s:.3f} s", (result.speed_kmh, lateral_g), xytext=(18, -34),
+                              textcoords="offset points", arrowprops={"arrowstyle": "->"}, fontsize=9)]
+    axes.relim()
+    axes.autoscale_view()
     axes.set_ylim(0, max(capability_g.max(), lateral_g) * 1.25)
     axes.set_xlim(0, min(speed_kmh.max(), 2.5 * result.speed_kmh))
-    axes.set(xlabel="speed, km/h", ylabel="lateral acceleration, g",
-             title="skid pad: the fastest speed the car can hold on the circle")
-    axes.grid(alpha=0.3)
-    axes.legend(loc="upper left", fontsize=8)
+    reset_layout(figure)
     figure.tight_layout()
     return save_figure(figure, directory, "skidpad", formats)
 
 
-def lap_energy(energy_per_lap_Wh: Sequence[float], inputs: PlotInputs | None, directory: Path,
-               formats: Sequence[str]) -> list[Path]:
-    """Net accumulator energy of each endurance lap (bars) and the energy left after it (line)."""
-    laps = np.arange(1, len(energy_per_lap_Wh) + 1)
-    energy = np.asarray(energy_per_lap_Wh, dtype=float)
-    standing = np.zeros(laps.size, bool) if inputs is None else np.asarray(inputs.standing_laps[:laps.size], bool)
-    figure, bar_axes = plt.subplots(figsize=(8.5, 4.6))
-    for mask, colour, label in ((~standing, "#8fd18f", "net energy of a running lap"),
-                                (standing, "#f2b36b", "net energy of a standing-start lap (driver change)")):
-        if mask.any():
-            bars = bar_axes.bar(laps[mask], energy[mask], color=colour, label=label)
-            bar_axes.bar_label(bars, fmt="%.0f", fontsize=7, padding=1)
-    bar_axes.set(xlabel="endurance lap", ylabel="net battery energy per lap, Wh")
-    bar_axes.set_xticks(np.arange(0, laps.size + 1), ["start", *map(str, laps)])
-    title = f"endurance: {energy.sum():.0f} Wh over {laps.size} laps"
-    if inputs is not None:
-        remaining = inputs.usable_energy_Wh - np.concatenate([[0.0], np.cumsum(energy)])
-        charge_axes = bar_axes.twinx()
-        charge_axes.plot(np.arange(0, laps.size + 1), 100 * remaining / inputs.usable_energy_Wh, "o-", color="tab:blue",
-                         lw=1.8, ms=4, label="state of charge after the lap")
-        charge_axes.set_ylabel("state of charge, % of usable energy", color="tab:blue")
-        charge_axes.set_ylim(0, 105)
-        charge_axes.spines["right"].set_visible(True)
-        charge_axes.annotate(f"{remaining[-1]:.0f} Wh left ({100 * remaining[-1] / inputs.usable_energy_Wh:.0f} %)",
-                             (laps.size, 100 * remaining[-1] / inputs.usable_energy_Wh), xytext=(-10, 12),
-                             textcoords="offset points", ha="right", color="tab:blue",
-                             bbox={"boxstyle": "round", "fc": "white", "ec": "tab:blue", "alpha": 0.9})
-        title += f" of {inputs.usable_energy_Wh:.0f} Wh usable"
-        if laps.size < inputs.endurance_laps:
-            title += f"; pack empty after lap {laps.size} of {inputs.endurance_laps}"
-        handles = bar_axes.get_legend_handles_labels()[0] + charge_axes.get_legend_handles_labels()[0]
-        bar_axes.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3, fontsize=8, frameon=False)
-    bar_axes.set_title(title)
-    bar_axes.set_ylim(0, energy.max() * 1.2 if energy.size and energy.max() > 0 else 1.0)
-    figure.tight_layout()
-    return save_figure(figure, directory, "endurance_energy_per_lap", formats)
+from .plots_energy import lap_energy  # noqa: E402 - re-exported: the figures of the car are imported from here
