@@ -9,7 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable, Hashable, Sequence
 from functools import cache
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, NamedTuple, TypeVar
 
 from .errors import InputError
 
@@ -23,6 +23,16 @@ PNG_COMPRESS_LEVEL = 3
 # Colours with a meaning, shared by every figure so a reviewer reads them once.
 BASELINE_COLOUR = "#7f7f7f"
 OPTIMUM_COLOUR = "#1f77b4"
+
+
+
+class PlotJob(NamedTuple):
+    """One figure to draw: ``draw()`` writes its files and returns them; ``cost`` (relative) lets a report
+    that draws figures on two cores start the costliest first."""
+
+    cost: float
+    draw: Callable[[], list[Path]]
+
 
 Parts = TypeVar("Parts")
 #: Whether :func:`reused_figure` keeps figures for the next one of their kind (tests switch it off

@@ -14,6 +14,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
+from ..plotting import PlotJob
+from ..subsystem import LapSimulator
 from . import figures
 from .margins import baseline_outputs, margin_section
 from .markdown import table as _table
@@ -21,6 +23,7 @@ from .pareto import front_section
 from .reference import comparison_section
 from .report_context import ReportContext
 from .report_interactive import interactive_section
+from .report_parallel import SharedSection
 from .report_provenance import provenance_section
 from .report_results import (
     active_bounds,
@@ -98,17 +101,38 @@ def speed_section(context: ReportContext) -> list[str]:
                                                                                 context.formats))]
 
 
-def optimum_figures_section(context: ReportContext) -> list[str]:
-    """The lap simulator's own figures of the optimum (speed and track map, g-g, energy and charge)."""
+def _optimum_figure_jobs(context: ReportContext) -> list[PlotJob] | None:
+    """The lap simulator's figures of the optimum as jobs: its own list (``plot_jobs``, same arguments as
+    ``write_plots``) when it has one, else one job, ``write_plots``; None when it draws none."""
     if context.best is None:
-        return []
+        return None
     simulator = context.manager.simulator(context.config.simulator)
     _, optimum = context.simulated()
-    try:
-        written = simulator.write_plots(context.optimum_assembly(), optimum, context.out / "optimum", formats=context.formats)
-    except NotImplementedError:
+    directory, assembly = context.out / "optimum", context.optimum_assembly()
+    plot_jobs = getattr(simulator, "plot_jobs", None)
+    if callable(plot_jobs):
+        return list(plot_jobs(assembly, optimum, directory, formats=context.formats))
+    if type(simulator).write_plots is LapSimulator.write_plots:
+        return None
+
+    def write_plots() -> list[Path]:
+        try:
+            return list(simulator.write_plots(assembly, optimum, directory, formats=context.formats))
+        except NotImplementedError:
+            return []
+    return [PlotJob(1.0, write_plots)]
+
+
+def _optimum_figure_blocks(context: ReportContext, written: list[Path]) -> list[str]:
+    if not written:  # a simulator that drew nothing
         return []
-    return [f"## The optimum on track ({simulator.name})", *context.figures(list(written))]
+    simulator = context.manager.simulator(context.config.simulator)
+    return [f"## The optimum on track ({simulator.name})", *context.figures(written)]
+
+
+#: The lap simulator's own figures of the optimum (speed and track map, g-g, energy and charge); a
+#: report with a figure child draws them in both processes (:mod:`evmdo.study.report_parallel`)
+optimum_figures_section = SharedSection(_optimum_figure_jobs, _optimum_figure_blocks)
 
 
 def active_section(context: ReportContext) -> list[str]:

@@ -8,13 +8,14 @@ from __future__ import annotations
 import hashlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
 from matplotlib.colors import Normalize
 
 from evmdo.contracts import CompetitionResult, Trace
-from evmdo.plotting import DEFAULT_FORMATS, new_figure, pyplot, reset_layout, reused_figure, save_figure
+from evmdo.plotting import DEFAULT_FORMATS, PlotJob, new_figure, pyplot, reset_layout, reused_figure, save_figure
 
 from .envelope import Performance
 from .tracks import Track, plot_track
@@ -157,28 +158,40 @@ def acceleration_run(trace: Trace, time_s: float | None, directory: Path, format
     return save_figure(figure, directory, "speed_acceleration", formats)
 
 
-def write_plots(result: CompetitionResult, directory: Path, formats: Sequence[str] = DEFAULT_FORMATS,
-                inputs: PlotInputs | None = None) -> list[Path]:
-    """Write every plot the result supports into ``directory``; returns the files written."""
+# Relative costs of the figures (CPU of each, measured with bench_report.py): a report drawing them
+# on two cores starts the costliest
+COSTS = {"course_map": 2.3, "course": 1.4, "acceleration": 0.8, "skidpad": 1.0, "gg_diagram": 1.4, "lap_energy": 1.5}
+
+
+def plot_jobs(result: CompetitionResult, directory: Path, formats: Sequence[str] = DEFAULT_FORMATS,
+              inputs: PlotInputs | None = None) -> list[PlotJob]:
+    """Every plot the result supports, in order, as jobs that write their files into ``directory``."""
     from .plots_vehicle import gg_diagram, lap_energy, skidpad_point
 
     directory.mkdir(parents=True, exist_ok=True)
     traces = result.traces or {}
     tracks = inputs.tracks if inputs is not None else {}
-    written: list[Path] = []
+    jobs: list[PlotJob] = []
     for name, trace in traces.items():
         if name == "acceleration":
-            written += acceleration_run(trace, result.events.acceleration.time_s if result.events.acceleration else None,
-                                        directory, formats)
+            time_s = result.events.acceleration.time_s if result.events.acceleration else None
+            jobs.append(PlotJob(COSTS["acceleration"], partial(acceleration_run, trace, time_s, directory, formats)))
         elif name == "skidpad" and inputs is not None and result.events.skidpad is not None:
-            written += skidpad_point(result.events.skidpad, inputs, directory, formats)
+            jobs.append(PlotJob(COSTS["skidpad"], partial(skidpad_point, result.events.skidpad, inputs, directory, formats)))
         else:
-            written += course_speed(name, trace, tracks.get(name), directory, formats)
+            cost = COSTS["course_map" if isinstance(tracks.get(name), Track) else "course"]
+            jobs.append(PlotJob(cost, partial(course_speed, name, trace, tracks.get(name), directory, formats)))
     if traces:
-        written += gg_diagram(traces, inputs, directory, formats)
+        jobs.append(PlotJob(COSTS["gg_diagram"], partial(gg_diagram, traces, inputs, directory, formats)))
     if result.energy_per_lap_Wh:
-        written += lap_energy(result.energy_per_lap_Wh, inputs, directory, formats)
-    return written
+        jobs.append(PlotJob(COSTS["lap_energy"], partial(lap_energy, result.energy_per_lap_Wh, inputs, directory, formats)))
+    return jobs
+
+
+def write_plots(result: CompetitionResult, directory: Path, formats: Sequence[str] = DEFAULT_FORMATS,
+                inputs: PlotInputs | None = None) -> list[Path]:
+    """Write every plot the result supports into ``directory``; returns the files written."""
+    return [path for job in plot_jobs(result, directory, formats, inputs) for path in job.draw()]
 
 
 def log_overlay(distance_m, simulated_mps, laps, title: str, path: Path) -> Path:

@@ -146,4 +146,4 @@ def skidpad_point(result: SkidpadResult, inputs: PlotInputs, directory: Path, fo
     return save_figure(figure, directory, "skidpad", formats)
 
 
-from .plots_energy import lap_energy  # noqa: E402 - re-exported: the figures of the car are imported from here
+from .plots_energy import lap_energy  # noqa: E402, F401 - re-exported: the figures of the car are imported from here

@@ -22,6 +22,7 @@ from evmdo.contracts import (
     default_competition,
 )
 from evmdo.errors import InputError
+from evmdo.plotting import PlotJob
 from evmdo.subsystem import ANY_ROLE, LapSimulator
 
 from . import courses, events as ev
@@ -229,7 +230,13 @@ class LapSim(LapSimulator):
         """Each course's speed trace beside its map coloured by speed, the acceleration run, the
         skid-pad point, a g-g diagram in the friction envelope and the energy and state of charge
         per endurance lap, in every format of ``formats``."""
-        from .plots import PlotInputs, write_plots
+        return [path for job in self.plot_jobs(assembly, result, directory, formats) for path in job.draw()]
+
+    def plot_jobs(self, assembly: VehicleAssembly, result: CompetitionResult, directory: Path,
+                  formats: Sequence[str] = ("png",)) -> list[PlotJob]:
+        """The figures of :meth:`write_plots`, in order, as jobs (``evmdo.plotting.PlotJob``): a report
+        draws them on two cores."""
+        from .plots import PlotInputs, plot_jobs
 
         if not result.traces:
             result = self.simulate(assembly, [name for name in EVENTS if getattr(result.events, name) is not None], traces=True)
@@ -240,7 +247,7 @@ class LapSim(LapSimulator):
                             endurance_laps=assembly.competition.endurance_laps,
                             standing_laps=tuple(ev.lap_sequence(assembly.competition.endurance_laps,
                                                                 assembly.competition.endurance_standing_laps)))
-        return write_plots(result, Path(directory), formats, inputs)
+        return plot_jobs(result, Path(directory), formats, inputs)
 
 
 def _joined(first, second):
