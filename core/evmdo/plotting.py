@@ -91,10 +91,11 @@ def new_figure(**subplots: Any):
 
 def reset_layout(figure) -> None:
     """Back to a new figure's subplot parameters, so that ``tight_layout`` starts where a fresh figure's does."""
-    import matplotlib
+    from matplotlib.figure import SubplotParams
 
-    figure.subplots_adjust(**{side: matplotlib.rcParams[f"figure.subplot.{side}"]
-                              for side in ("left", "right", "bottom", "top", "wspace", "hspace")})
+    defaults = SubplotParams()  # rcParams' figure.subplot.*, as a new figure reads them
+    figure.subplots_adjust(left=defaults.left, right=defaults.right, bottom=defaults.bottom, top=defaults.top,
+                           wspace=defaults.wspace, hspace=defaults.hspace)
 
 
 def __getattr__(name: str) -> Any:

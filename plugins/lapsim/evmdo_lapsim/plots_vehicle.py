@@ -89,7 +89,7 @@ def gg_diagram(traces: Mapping[str, Trace], inputs: PlotInputs | None, directory
         points[name].set_offsets(np.column_stack([np.asarray(trace.ay_mps2), np.asarray(trace.ax_mps2)]) / STANDARD_GRAVITY)
     for name in events:
         event = traces[name]
-        every = max(1, len(event.ax_mps2) // MARKERS_PER_EVENT)
+        every = max(1, len(event.ax_mps2 or ()) // MARKERS_PER_EVENT)
         points[name].set_offsets(np.column_stack([np.asarray(event.ay_mps2)[::every],
                                                   np.asarray(event.ax_mps2)[::every]]) / STANDARD_GRAVITY)
     axes.relim()
