@@ -6,7 +6,7 @@
 --run-dir /tmp/run``). Each repeat runs in a fresh process and writes the whole report four times,
 each into a new folder: first as ``evmdo study --report`` does after a study (the simulator loaded,
 the report's modules not yet imported); then warm, with its forked figure child (wall, and CPU with
-the child's); then as a sweep writes a member's report (in a process that has written one, and
+the child's, and the child's alone); then as a sweep writes a member's report (in a process that has written one, and
 without a figure child where the tree's ``write_run_report`` takes ``fork=False``); then serially
 in the same process, timing the CPU of every section and figure function. Prints medians. With
 ``--against TREE`` (a checkout of another commit, e.g. ``git worktree add --detach /tmp/main main``)
@@ -53,6 +53,7 @@ start, cpu_start, children_start = time.perf_counter(), time.process_time(), chi
 write_report(run, manager, Path(tempfile.mkdtemp()))
 seconds["report, wall (forked child)"] = time.perf_counter() - start
 seconds["report, CPU (with its child)"] = time.process_time() - cpu_start + children_cpu() - children_start
+seconds["report, CPU of its figure child"] = children_cpu() - children_start  # the two processes' balance
 # a sweep's member report: written as the sweep writes it, in a process that has written one that way
 # before it (a tree whose write_run_report has no ``fork`` keyword forks its figure child there too)
 import inspect

@@ -98,6 +98,19 @@ def reset_layout(figure) -> None:
                            wspace=defaults.wspace, hspace=defaults.hspace)
 
 
+def warm_up() -> None:
+    """Draw a small figure into memory: loads the Agg renderer, Pillow and the regular and bold fonts,
+    which a process's first saved figure would otherwise load."""
+    import io
+
+    figure, axes = new_figure(figsize=(2.0, 1.5))
+    axes.plot([0.0, 1.0], [0.0, 1.0], label="a line")
+    axes.set_title("a title")
+    axes.legend(fontsize=8)
+    figure.tight_layout()
+    figure.savefig(io.BytesIO(), format="png", dpi=RASTER_DPI, pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
+
+
 def __getattr__(name: str) -> Any:
     """``from evmdo.plotting import plt`` still works, importing pyplot then."""
     if name == "plt":

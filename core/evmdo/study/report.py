@@ -19,3 +19,15 @@ def write_report(run_dir: Path, manager: EvmdoPluginManager, output: Path | None
     if (run_dir / "sweep.json").is_file():
         return write_sweep_report(run_dir, manager, output, formats=formats)
     return write_run_report(run_dir, manager, output, formats)
+
+
+def prepare_report() -> None:
+    """Load now what a process's first report would load on its way: plotly and its template (for
+    report.html's interactive figures), matplotlib's Agg renderer, Pillow and the fonts (a small figure
+    drawn into memory). ``evmdo study --report``'s report process calls it while the study runs, so
+    that after the study its report costs what a second report in a process costs (tested: the same files)."""
+    from ..plotting import warm_up
+    from .report_interactive import prepare_interactive
+
+    prepare_interactive()
+    warm_up()

@@ -85,6 +85,17 @@ def interactive_figures(context: ReportContext) -> list[tuple[str, dict[str, Any
     return figures
 
 
+def prepare_interactive() -> None:
+    """Import plotly and resolve its template now (a third of a second the first report would pay)."""
+    try:
+        import plotly.io  # noqa: F401
+        from plotly.offline import get_plotlyjs  # noqa: F401
+    except ImportError:
+        return
+    _template()
+    _array([0.0])
+
+
 def interactive_blocks(context: ReportContext) -> list[str]:
     """The HTML of each interactive figure, plotly.js first (inlined once: the page stays offline)."""
     try:
