@@ -99,7 +99,7 @@ def reset_layout(figure) -> None:
 
 
 def warm_up() -> None:
-    """Draw a small figure into memory: loads the Agg renderer, Pillow and the regular and bold fonts,
+    """Draw a small figure into memory: loads the Agg renderer and the regular and bold fonts,
     which a process's first saved figure would otherwise load."""
     import io
 

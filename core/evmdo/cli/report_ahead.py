@@ -4,7 +4,7 @@ Importing the report's modules (matplotlib, about 0.5 s of CPU) used to happen a
 its critical path. The report's process is forked once the baseline is scored, so it inherits every
 model and the lap simulator's loaded kernels; it imports the report's modules while the workers
 start and loads what a first report loads on its way (``evmdo.study.report.prepare_report``:
-plotly, the Agg renderer, Pillow, the fonts), then waits. When the study ends it writes the report
+plotly, the Agg renderer, the fonts), then waits. When the study ends it writes the report
 from the run directory, as ``evmdo report RUN_DIR`` does, and its heap is the small one of before the study. If it fails in any
 way (it died, it raised, it hangs), the main process writes the report itself, so an error reads as
 it would without this process. Local runs only: a Dask client's threads are not forked.
@@ -33,7 +33,7 @@ def _serve(connection: Connection, parent_pid: int, manager: EvmdoPluginManager)
     try:
         from ..study.report import prepare_report, write_report  # what this process is for: imported while the study runs
 
-        prepare_report()  # and what a first report loads on its way (plotly, Agg, Pillow, fonts)
+        prepare_report()  # and what a first report loads on its way (plotly, Agg, fonts)
         run_dir, formats = connection.recv()
         connection.send(("done", str(write_report(Path(run_dir), manager, formats=formats))))
     except BaseException:  # noqa: BLE001 - the main process writes the report itself and shows the error

@@ -23,7 +23,7 @@ def write_report(run_dir: Path, manager: EvmdoPluginManager, output: Path | None
 
 def prepare_report() -> None:
     """Load now what a process's first report would load on its way: plotly and its template (for
-    report.html's interactive figures), matplotlib's Agg renderer, Pillow and the fonts (a small figure
+    report.html's interactive figures), matplotlib's Agg renderer and the fonts (a small figure
     drawn into memory). ``evmdo study --report``'s report process calls it while the study runs, so
     that after the study its report costs what a second report in a process costs (tested: the same files)."""
     from ..plotting import warm_up
