@@ -14,7 +14,7 @@ from pydantic import ValidationError
 from ..errors import RunError
 from ..io import validation_message
 from ..lifeline import frozen_heap
-from ..plotting import DEFAULT_FORMATS
+from ..plotting import DEFAULT_FORMATS, warm_up
 from ..plugins import EvmdoPluginManager
 from .config import StudyConfig
 from .outcome import final_best
@@ -23,6 +23,7 @@ from .problem import VehicleAnalysis, baseline_assembly, build_problem
 from .recorder import Recorder
 from .report_context import SHOWN_FORMATS, ReportContext, report_formats
 from .report_html import write_html
+from .report_interactive import prepare_interactive
 from .report_parallel import build_sections
 from .report_sections import SECTIONS, optimum_figures_section
 from .report_status import run_status, writable_output
@@ -123,3 +124,12 @@ def _write(recorder: Recorder, manager: EvmdoPluginManager, out: Path, formats: 
     (out / "report.json").write_text(json.dumps({"baseline": context.baseline, "best": context.best,
                                                  "failed": recorder.failures()}, indent=1, default=str))
     return path
+
+
+def prepare_report() -> None:
+    """Load now what a process's first report would load on its way: plotly and its template (for
+    report.html's interactive figures), matplotlib's Agg renderer and the fonts (a small figure
+    drawn into memory). ``evmdo study --report``'s report process calls it while the study runs, and a
+    sweep before it forks its member reports' processes, so that no report pays them on its way."""
+    prepare_interactive()
+    warm_up()

@@ -11,13 +11,13 @@ from pathlib import Path
 from ..contracts import EVENTS
 from ..errors import RunError, shorten
 from ..io import read_text
-from ..plotting import DEFAULT_FORMATS, pyplot
+from ..plotting import DEFAULT_FORMATS
 from ..plugins import EvmdoPluginManager
 from .markdown import fmt as _fmt, table as _table
 from .parallel import Failure, IsolatedPool
 from .recorder import Recorder
 from .report_html import write_html
-from .report_run import write_run_report
+from .report_run import prepare_report, write_run_report
 from .report_status import writable_output
 
 
@@ -51,7 +51,7 @@ def _member_reports(jobs: list[tuple[Path, Path | None]], manager: EvmdoPluginMa
         for job in jobs:
             report(job)
         return
-    pyplot()  # imported once, before the fork
+    prepare_report()  # matplotlib, plotly and the fonts loaded once, before the fork
     pool = IsolatedPool(functools.partial(report, fork=False), processes, max_chunk=1)
     try:
         written = pool.map(jobs)
