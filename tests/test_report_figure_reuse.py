@@ -110,3 +110,15 @@ def test_a_shared_section_is_drawn_here_in_order_without_a_fork():
     assert section(Context(best={})) == ["figures", "a@parent", "b@parent"] and log == ["a", "b"]
     empty = SharedSection(lambda context: None, lambda context, written: ["never"])
     assert build_sections(Context(best={}), [empty], in_child=[empty]) == [[]]
+
+
+def test_the_least_recently_drawn_kind_is_dropped_beyond_the_bound(monkeypatch):
+    monkeypatch.setattr(plotting, "_KEPT_FIGURES", {})
+    monkeypatch.setattr(plotting, "MAX_KEPT_FIGURES", 2)
+    built: list[str] = []
+
+    def kept(kind):
+        return plotting.reused_figure(kind, lambda: built.append(kind) or kind)
+    for kind in ("a", "b", "a", "c", "a", "b"):
+        kept(kind)
+    assert built == ["a", "b", "c", "b"] and list(plotting._KEPT_FIGURES) == ["a", "b"]  # b dropped for c, then built again

@@ -38,6 +38,7 @@ Parts = TypeVar("Parts")
 #: Whether :func:`reused_figure` keeps figures for the next one of their kind (tests switch it off
 #: to draw the reference: a fresh figure for every call)
 REUSE_FIGURES = True
+MAX_KEPT_FIGURES = 32  # kinds kept per process, the least recently drawn dropped first (a figure is a few MB)
 _KEPT_FIGURES: dict[Hashable, Any] = {}
 
 @cache
@@ -73,9 +74,20 @@ def reused_figure(kind: Hashable, build: Callable[[], Parts]) -> Parts:
     """
     if not REUSE_FIGURES:
         return build()
-    if kind not in _KEPT_FIGURES:
-        _KEPT_FIGURES[kind] = build()
-    return _KEPT_FIGURES[kind]
+    parts = _KEPT_FIGURES.pop(kind) if kind in _KEPT_FIGURES else build()
+    _KEPT_FIGURES[kind] = parts  # the most recently drawn last
+    while len(_KEPT_FIGURES) > MAX_KEPT_FIGURES:
+        del _KEPT_FIGURES[next(iter(_KEPT_FIGURES))]
+    return parts
+
+
+def remove_artists(artists: list) -> None:
+    """Take the last figure's artists off a kept figure (those still on it: a drawing that failed half
+    way may have removed some) and empty the list."""
+    for artist in artists:
+        if artist.axes is not None:
+            artist.remove()
+    artists.clear()
 
 
 def new_figure(**subplots: Any):

@@ -15,6 +15,7 @@ from ..plotting import (
     OPTIMUM_COLOUR,
     new_figure,
     pyplot,
+    remove_artists,
     reset_layout,
     reused_figure,
     save_figure,
@@ -50,9 +51,7 @@ def convergence(rows: list[dict], directory: Path, formats: Sequence[str] = DEFA
     if baseline_line is not None:
         baseline_line.set_ydata([baseline_objective, baseline_objective])
         baseline_line.set_label(f"baseline vehicle ({baseline_objective:.2f} points)")
-    for note in notes:  # the last run's
-        note.remove()
-    notes.clear()
+    remove_artists(notes)  # the last run's
     axis.relim()
     axis.set_autoscaley_on(True)  # the last run's zoom is not this one's
     axis.autoscale_view()
@@ -92,9 +91,7 @@ def score_bars(baseline: dict, best: dict, directory: Path, formats: Sequence[st
     list of events and process, its data replaced: :func:`evmdo.plotting.reused_figure`)."""
     events = tuple(e for e in EVENTS if e in baseline["events"])
     figure, axis, bars, notes = reused_figure(("scores", events), lambda: _score_figure(events))
-    for note in notes:  # the last report's bar labels
-        note.remove()
-    notes.clear()
+    remove_artists(notes)  # the last report's bar labels
     for container, result, label in zip(bars, (baseline, best), ("baseline", "optimum")):
         points = np.array([result["events"].get(e, {}).get("score", np.nan) for e in events], dtype=float)
         for bar, height in zip(container.patches, points):
@@ -141,8 +138,7 @@ def speed_differences(baseline, optimum, directory: Path, formats: Sequence[str]
         figure, top, bottom, baseline_line, optimum_line, fills = reused_figure("speed_difference", _speed_difference_figure)
         baseline_line.set_data(distance, np.asarray(base.speed_mps) * 3.6)
         optimum_line.set_data(np.asarray(other.distance_m), np.asarray(other.speed_mps) * 3.6)
-        for fill in fills:  # the last event's
-            fill.remove()
+        remove_artists(fills)  # the last event's
         top.relim()
         bottom.relim()  # the zero line's limits; the new fills add theirs
         fills[:] = [bottom.fill_between(distance, difference * 3.6, 0, where=difference >= 0, color="tab:green",

@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.colors import Normalize
 
 from evmdo.contracts import CompetitionResult, Trace
-from evmdo.plotting import DEFAULT_FORMATS, PlotJob, new_figure, pyplot, reset_layout, reused_figure, save_figure
+from evmdo.plotting import DEFAULT_FORMATS, PlotJob, new_figure, pyplot, remove_artists, reset_layout, reused_figure, save_figure
 
 from .envelope import Performance
 from .tracks import Track, plot_track
@@ -145,8 +145,7 @@ def acceleration_run(trace: Trace, time_s: float | None, directory: Path, format
     figure, axes, speed_line, finish_point, notes = reused_figure("speed_acceleration", _acceleration_figure)
     speed_line.set_data(distance, speed_kmh)
     finish_point.set_data([distance[-1]], [speed_kmh[-1]])
-    for note in notes:  # the last run's
-        note.remove()
+    remove_artists(notes)  # the last run's
     finish = f"finish: {speed_kmh[-1]:.1f} km/h" + (f" after {time_s:.3f} s" if time_s is not None else "")
     notes[:] = [axes.annotate(finish, (distance[-1], speed_kmh[-1]), xytext=(-10, -18), textcoords="offset points",
                               ha="right")]

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from evmdo.plotting import new_figure, reset_layout, reused_figure, save_figure
+from evmdo.plotting import new_figure, remove_artists, reset_layout, reused_figure, save_figure
 
 from .plots import PlotInputs
 
@@ -50,9 +50,7 @@ def lap_energy(energy_per_lap_Wh: Sequence[float], inputs: PlotInputs | None, di
     pattern = tuple(bool(lap) for lap in standing)
     figure, bar_axes, bars, charge_axes, charge_line, notes = reused_figure(
         ("lap_energy", pattern, inputs is not None), lambda: _energy_figure(pattern, inputs is not None))
-    for note in notes:  # the last car's bar labels and charge note
-        note.remove()
-    notes.clear()
+    remove_artists(notes)  # the last car's bar labels and charge note
     for mask, container in bars:
         for bar, height in zip(container.patches, energy[mask]):
             bar.set_height(height)

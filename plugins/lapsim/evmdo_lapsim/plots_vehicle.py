@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from evmdo.contracts import SkidpadResult, Trace
-from evmdo.plotting import new_figure, pyplot, reset_layout, reused_figure, save_figure
+from evmdo.plotting import new_figure, pyplot, remove_artists, reset_layout, reused_figure, save_figure
 
 from .envelope import Performance
 from .plots import PlotInputs
@@ -132,8 +132,7 @@ def skidpad_point(result: SkidpadResult, inputs: PlotInputs, directory: Path, fo
     capability.set_data(speed_kmh, capability_g)
     demand.set_data(speed_kmh, demand_g)
     point.set_data([result.speed_kmh], [lateral_g])
-    for note in notes:  # the last car's
-        note.remove()
+    remove_artists(notes)  # the last car's
     notes[:] = [axes.annotate(f"skid pad: {result.speed_kmh:.1f} km/h held constant\n{lateral_g:.2f} g lateral, "
                               f"lap {result.time_s:.3f} s", (result.speed_kmh, lateral_g), xytext=(18, -34),
                               textcoords="offset points", arrowprops={"arrowstyle": "->"}, fontsize=9)]
