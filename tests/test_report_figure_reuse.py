@@ -83,7 +83,7 @@ def _job(name: str, cost: float, log: list, die_in_child: bool = False, started=
 
 
 def _shared(jobs):
-    return SharedSection(lambda context: jobs, lambda context, written: ["figures", *written])
+    return SharedSection(lambda context: jobs, lambda context, written: ["figures", *written], "figures")
 
 
 @pytest.mark.parametrize("die", [False, True])
@@ -108,7 +108,7 @@ def test_a_shared_section_is_drawn_here_in_order_without_a_fork():
     log: list[str] = []
     section = _shared([_job("a", 1.0, log), _job("b", 5.0, log)])
     assert section(Context(best={})) == ["figures", "a@parent", "b@parent"] and log == ["a", "b"]
-    empty = SharedSection(lambda context: None, lambda context, written: ["never"])
+    empty = SharedSection(lambda context: None, lambda context, written: ["never"], "empty")
     assert build_sections(Context(best={}), [empty], in_child=[empty]) == [[]]
 
 

@@ -34,9 +34,9 @@ class SharedSection:
     Called as a builder, it draws every figure here, in order."""
 
     def __init__(self, jobs: Callable[[ReportContext], list[PlotJob] | None],
-                 blocks: Callable[[ReportContext, list[Path]], list[str]]):
+                 blocks: Callable[[ReportContext, list[Path]], list[str]], name: str):
         self.jobs, self.blocks = jobs, blocks
-        self.__name__ = getattr(blocks, "__name__", "shared_section")
+        self.__name__ = name  # as a builder function's: what benchmarks and messages call it
 
     def __call__(self, context: ReportContext) -> list[str]:
         jobs = self.jobs(context)

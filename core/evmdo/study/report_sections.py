@@ -132,7 +132,7 @@ def _optimum_figure_blocks(context: ReportContext, written: list[Path]) -> list[
 
 #: The lap simulator's own figures of the optimum (speed and track map, g-g, energy and charge); a
 #: report with a figure child draws them in both processes (:mod:`evmdo.study.report_parallel`)
-optimum_figures_section = SharedSection(_optimum_figure_jobs, _optimum_figure_blocks)
+optimum_figures_section = SharedSection(_optimum_figure_jobs, _optimum_figure_blocks, "optimum_figures_section")
 
 
 def active_section(context: ReportContext) -> list[str]:
