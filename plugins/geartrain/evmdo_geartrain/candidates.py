@@ -66,9 +66,14 @@ class CandidateTable:
 
     def window_span(self, target: float, slack: float) -> tuple[int, int, np.ndarray]:
         """The run [start, stop) of the ratio order that holds :meth:`window_rows`, and which of its rows they are."""
+        start, stop = self.window_bounds(target, slack)
+        return start, stop, np.abs(self.sorted_ratio[start:stop] - target) <= slack
+
+    def window_bounds(self, target: float, slack: float) -> tuple[int, int]:
+        """The run [start, stop) of :meth:`window_span`: a hair wider than the window, so that rounding loses no row."""
         widen = 1e-9 * (abs(target) + slack + 1.0)
-        start, stop = np.searchsorted(self.sorted_ratio, [target - slack - widen, target + slack + widen])
-        return int(start), int(stop), np.abs(self.sorted_ratio[start:stop] - target) <= slack
+        sorted_ratio = self.sorted_ratio
+        return int(sorted_ratio.searchsorted(target - slack - widen)), int(sorted_ratio.searchsorted(target + slack + widen))
 
     def __len__(self) -> int:
         return self.gear_ratio.size

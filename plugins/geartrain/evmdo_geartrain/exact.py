@@ -161,14 +161,45 @@ def window_search(table: CandidateTable, memo: FaceWidthMemo, target: float, sla
     """:func:`branch_and_bound` over ``table.window_rows(target, slack)``, the same result.
 
     With a memo made :meth:`FaceWidthMemo.for_table`, the window's bounds and masses are slices of
-    the ratio order (the rows are one run of it), not gathers from rows spread over the table.
+    the ratio order (the rows are one run of it), not gathers from rows spread over the table,
+    and the search reads them in place (:func:`_slice_search`).
     """
-    start, stop, inside = table.window_span(target, slack)
-    if memo.sorted_mass_kg is None or not inside.all():  # the run's ends outside the window: rare
+    start, stop = table.window_bounds(target, slack)
+    sorted_ratio = table.sorted_ratio
+    # the rows inside the window are one run of the ratio order: all of [start, stop) when both ends are
+    ends_inside = stop == start or (abs(sorted_ratio[start] - target) <= slack and abs(sorted_ratio[stop - 1] - target) <= slack)
+    if memo.sorted_mass_kg is None or not ends_inside:  # the run's ends outside the window: rare
+        start, stop, inside = table.window_span(target, slack)
         return branch_and_bound(table, memo, table.ratio_order[start:stop][inside], context)
-    sorted_mass = memo.sorted_mass_kg
-    return _search(table, memo, table.ratio_order[start:stop], table.sorted_lightest_mass_kg[start:stop],
-                   lambda: sorted_mass[start:stop].copy(), context, None)  # a copy, as a gather gives
+    return _slice_search(table, memo, start, stop, context)
+
+
+def _slice_search(table: CandidateTable, memo: FaceWidthMemo, start: int, stop: int, context: DurabilityContext) -> ExactResult:
+    """:func:`_search` over the ratio order's run [start, stop), without a penalty, on views of the sorted arrays.
+
+    The same steps and answer in fewer passes over the window (a few thousand rows): the best
+    known mass, then the rows whose bound does not exceed it (the visited rows, found once); the
+    pending rows and the ties are among those (a durable mass is never below its row's bound).
+    """
+    assert memo.sorted_mass_kg is not None
+    rows, bound = table.ratio_order[start:stop], table.sorted_lightest_mass_kg[start:stop]
+    mass = memo.sorted_mass_kg[start:stop]  # a view: the fills below write through it
+    while True:
+        best = float(np.fmin.reduce(mass, initial=np.inf))  # fmin skips the NaN (not analysed yet)
+        within = np.flatnonzero(bound <= best)
+        pending = within[np.isnan(mass[within])]
+        if pending.size == 0:
+            break
+        if pending.size > CHUNK:
+            pending = pending[np.argpartition(bound[pending], CHUNK)[:CHUNK]]
+        fill_face_widths(table, memo, rows[pending], context)
+    if not np.isfinite(best):
+        return ExactResult(row=None, visited=int(within.size))
+    ties = within[mass[within] == best]
+    k = int(ties[np.lexsort((rows[ties], bound[ties]))[0]]) if ties.size > 1 else int(ties[0])
+    row = int(rows[k])
+    return ExactResult(row=row, fw1_in=float(memo.fw1_in[row]), fw2_in=float(memo.fw2_in[row]), visited=int(within.size),
+                       objective=float(mass[k]))
 
 
 def _search(table: CandidateTable, memo: FaceWidthMemo, rows: np.ndarray, bound: np.ndarray,

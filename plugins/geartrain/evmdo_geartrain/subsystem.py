@@ -29,6 +29,7 @@ DEFAULT_NOMAD_BUDGET = 1000
 #: all-events evaluations), and their durability margins cost a root-find per stage and load.
 EVALUATION_CACHE_SIZE = 1024
 WARM_AFTER_CALLS = 8  # windows with the same options and slack before the process warms up for them
+SEARCH_CONTEXTS = 16  # options objects whose table, memo and durability context are kept at hand
 
 
 @lru_cache(maxsize=8)
@@ -86,7 +87,10 @@ class GeartrainSubsystem(Subsystem):
 
         The state is unused (a gear train has none); repeated designs come from a bounded cache.
         """
-        checked, options = self.check_design(design), options or GearTrainOptions()
+        return self._evaluate_checked(self.check_design(design), options or GearTrainOptions())
+
+    def _evaluate_checked(self, checked: dict, options: GearTrainOptions) -> Evaluation:
+        """:meth:`evaluate` of a design ``check_design`` returned (the exact solver's choice is checked once)."""
         key = (tuple(sorted(checked.items())), options)
         cache = self._evaluation_cache()
         cached = cache.get(key)
@@ -158,9 +162,7 @@ class GeartrainSubsystem(Subsystem):
                                                     problem.budget or DEFAULT_NOMAD_BUDGET, problem.seed, target_terms)
             return Solution(design=design, evaluations=evaluations)
         options = problem.options
-        table = _table(options)
-        memo = _memo(options.model_copy(update={"ratio_slack": 1.0}))
-        context = durability_context(options)
+        table, memo, context = self._search_context(options)
         window = problem.window(RATIO_TARGET)
         if window is not None:
             self._warm(problem, table, memo, context, window[1])
@@ -170,8 +172,23 @@ class GeartrainSubsystem(Subsystem):
         else:
             result = branch_and_bound(table, memo, table.ratio_order, context)
         assert result.row is not None, "the exact search always ends on a row (the closest ratio at worst)"
-        return Solution(design=self._row_design(table, result.row, result.fw1_in, result.fw2_in),
-                        evaluations=result.visited)
+        # checked here, once: the core takes the solution's evaluation instead of checking and evaluating again
+        design = self.check_design(self._row_design(table, result.row, result.fw1_in, result.fw2_in))
+        return Solution(design=design, evaluations=result.visited, evaluation=self._evaluate_checked(design, options))
+
+    def _search_context(self, options: GearTrainOptions) -> tuple[CandidateTable, FaceWidthMemo, DurabilityContext]:
+        """The candidate table, face-width memo and durability context of ``options``: what every call with
+        them reads. Kept per options object (the core parses a study's options once), held with it so that
+        its id stays its own."""
+        contexts = self.__dict__.get("_search_contexts")
+        if contexts is None:
+            contexts = self.__dict__["_search_contexts"] = BoundedCache(SEARCH_CONTEXTS)
+        kept = contexts.get(id(options))
+        if kept is None or kept[0] is not options:
+            found = _table(options), _memo(options.model_copy(update={"ratio_slack": 1.0})), durability_context(options)
+            kept = (options, found)
+            contexts.put(id(options), kept)
+        return kept[1]
 
     @staticmethod
     def _nested_exact(table: CandidateTable, memo: FaceWidthMemo, context: DurabilityContext, target: float,
@@ -195,6 +212,8 @@ class GeartrainSubsystem(Subsystem):
 
     @staticmethod
     def _row_design(table: CandidateTable, row: int, fw1_in: float, fw2_in: float) -> dict:
-        columns = table.rows(row)
-        design = {k: int(columns[k]) for k in ("dp1", "dp2", "n1", "n2", "n3", "n4")}
-        return design | {"fw1_in": float(fw1_in), "fw2_in": float(fw2_in), "ring_output": bool(columns["ring_output"])}
+        """The design of candidate ``row`` at the given face widths (the integers of :meth:`CandidateTable.rows`)."""
+        row, sets = int(row), table.tooth_sets.shape[1]
+        dp1, dp2, n1, n2, n3, n4 = (int(value) for value in table.tooth_sets[:, row % sets].tolist())
+        return {"dp1": dp1, "dp2": dp2, "n1": n1, "n2": n2, "n3": n3, "n4": n4,
+                "fw1_in": float(fw1_in), "fw2_in": float(fw2_in), "ring_output": row < sets}
