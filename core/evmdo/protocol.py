@@ -161,6 +161,10 @@ class LocalProblem(Generic[Options]):
             return self.subsystem.evaluate(design, state)
         return self.subsystem.evaluate(design, state, options=self.options)
 
+    def evaluate_checked(self, design: dict[str, DesignValue]) -> Evaluation:
+        """:meth:`evaluate` of a design ``subsystem.check_design`` returned (not checked again)."""
+        return self.subsystem.evaluate_checked(design, None, self.options)
+
     def assess(self, design: Mapping[str, DesignValue]) -> Assessment:
         """Evaluate ``design``: objective (penalty included) and every constraint, the design's then the targets'."""
         evaluation = self.evaluate(design)
@@ -185,11 +189,11 @@ def run_protocol(subsystem: Subsystem, targets: Targets) -> Response:
     if cached is not None:
         return cached.model_copy(update={"status": "cached", "wall_time_s": time.perf_counter() - started})
     problem: LocalProblem[Any] = LocalProblem(subsystem, targets)
-    if targets.fixed_design is not None:
-        evaluation, evaluations, status = problem.evaluate(subsystem.check_design(targets.fixed_design)), 1, "evaluated"
+    if targets.fixed_design is not None:  # checked here once: the evaluation does not check it again
+        evaluation, evaluations, status = problem.evaluate_checked(subsystem.check_design(targets.fixed_design)), 1, "evaluated"
     else:
         solution = subsystem.solve(problem)
-        evaluation = solution.evaluation or problem.evaluate(subsystem.check_design(solution.design))
+        evaluation = solution.evaluation or problem.evaluate_checked(subsystem.check_design(solution.design))
         evaluations, status = solution.evaluations, "optimized"
     penalty = float(problem.penalty(evaluation.outputs))
     response = subsystem.respond(

@@ -59,6 +59,18 @@ class Subsystem(ABC):
         spec names an options model.
         """
 
+    def evaluate_checked(self, design: dict[str, DesignValue], state: Mapping[str, float] | None = None,
+                         options: Any = None) -> Evaluation:
+        """:meth:`evaluate` of a design :meth:`check_design` returned, unchanged: what the core's protocol calls
+        for a fixed design and for a solver's choice, both checked once by the protocol.
+
+        The default calls :meth:`evaluate`. A plugin whose ``evaluate`` checks the design first overrides
+        this to skip that second check (and then overrides both or neither).
+        """
+        if options is None:
+            return self.evaluate(design, state)
+        return self.evaluate(design, state, options=options)
+
     def objective(self, outputs: Mapping[str, Any], options: Any = None) -> Any:
         """The local objective to minimise, from outputs (scalars, or arrays over many designs)."""
         raise NotImplementedError(f"{type(self).__name__} states no local objective: implement objective() "

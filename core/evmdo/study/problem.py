@@ -31,8 +31,11 @@ from .config import StudyConfig
 from .objectives import minimised, objective_value, weighted_score
 from .validation import check_fixed_designs, check_link, check_powertrain
 
-#: Vehicle contributions kept per study process (an aero map costs a surrogate call over its grid).
-CONTRIBUTION_CACHE_SIZE = 4096
+#: Vehicle contributions kept per study process (an aero map costs a surrogate call over its grid, and keeps
+#: the nodes the lap simulator filled). A lazy aero map holds ~0.2 MB, so 4 096 of them grew a worker by
+#: ~0.8 GB, touching fresh pages every evaluation; the main job's 126 repeated wing designs in 1 323
+#: evaluations all come back within 256.
+CONTRIBUTION_CACHE_SIZE = 256
 
 
 class VehicleAnalysis:
@@ -81,7 +84,7 @@ class VehicleAnalysis:
 
 def _contribution_key(role: str, design: Mapping[str, DesignValue]) -> Hashable:
     """A design's cache key: its (name, type, value) items, so 1, 1.0 and True stay apart as they do in JSON."""
-    key = role, typed_items_key(sorted(design.items(), key=lambda item: item[0]))
+    key = role, typed_items_key(sorted(design.items()))  # names are distinct: ordered by name alone
     try:
         hash(key)
         return key

@@ -69,7 +69,12 @@ class AccumulatorSubsystem(Subsystem):
     def evaluate(self, design: Mapping[str, DesignValue], state: Mapping[str, float] | None = None,
                  options: AccumulatorOptions | None = None) -> Evaluation:
         """Outputs of one design and its target-free constraints under the options (the defaults, rules on, when None)."""
-        checked, options = self.check_design(design), options or AccumulatorOptions()
+        return self.evaluate_checked(self.check_design(design), state, options)
+
+    def evaluate_checked(self, design: dict[str, DesignValue], state: Mapping[str, float] | None = None,
+                         options: AccumulatorOptions | None = None) -> Evaluation:
+        """:meth:`evaluate` of a design ``check_design`` returned (the core's protocol checked it already)."""
+        checked, options = design, options or AccumulatorOptions()
         counts = {name: float(checked[name]) for name in COUNT_NAMES}
         per_module_kg, per_cell_kg = options.non_cell_masses_kg()
         outputs = pack_outputs(self.cells, self.cells.index(str(checked["cell"])), counts["n_parallel"],

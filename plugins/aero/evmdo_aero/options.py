@@ -29,7 +29,7 @@ class AeroOptions(BaseModel):
 
     def state(self) -> dict[str, float]:
         """The reference state the options set (the rest defaults to the settings' reference state)."""
-        return {k: v for k, v in self.model_dump().items() if k in STATE_KEYS and v is not None}
+        return {key: getattr(self, key) for key in STATE_KEYS if getattr(self, key) is not None}
 
 
 def objective_value(outputs: Mapping[str, Any], objective: str) -> Any:

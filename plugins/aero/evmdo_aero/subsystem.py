@@ -115,11 +115,13 @@ class AeroSubsystem(Subsystem):
         if state is not None and not isinstance(state, Mapping):
             raise InputError(f"state must be a mapping of {list(STATE_KEYS)}, got {type(state).__name__}", key="state")
         checked = load_settings().reference_state()
-        unknown = sorted(set(state or {}) - set(STATE_KEYS))
+        if not state:  # the reference state itself (a study's usual options)
+            return checked
+        unknown = sorted(set(state) - set(STATE_KEYS))
         if unknown:
             raise InputError(f"unknown state variable(s) {unknown}; accepted: {list(STATE_KEYS)}", key="state")
         ranges = self.surrogate.document["input_ranges"]
-        for key, value in (state or {}).items():
+        for key, value in state.items():
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
                 raise InputError(f"must be a finite number, got {value!r}", key=f"state.{key}", value=value)
             lower, upper = ranges[key]
@@ -134,11 +136,16 @@ class AeroSubsystem(Subsystem):
     def evaluate(self, design: Mapping[str, DesignValue], state: Mapping[str, float] | None = None,
                  options: AeroOptions | None = None) -> Evaluation:
         """Outputs at ``state``, else at the options' reference state (the settings' when not set)."""
-        checked = self.check_design(design)
+        return self.evaluate_checked(self.check_design(design), state, options)
+
+    def evaluate_checked(self, design: dict[str, DesignValue], state: Mapping[str, float] | None = None,
+                         options: AeroOptions | None = None) -> Evaluation:
+        """:meth:`evaluate` of a design ``check_design`` returned (the core's protocol checked it already)."""
         if state is None and options is not None:
             state = options.state()
-        outputs = self.evaluate_many([{n: float(checked[n]) for n in ELEMENTS}], self.check_state(state))[0]
-        return Evaluation(design=checked, outputs=outputs, constraints={})
+        outputs = self.evaluate_many([{n: float(design[n]) for n in ELEMENTS}], self.check_state(state))[0]
+        # the checked design and outputs made here, floats: constructed, as validating them would give the same
+        return Evaluation.model_construct(design=dict(design), outputs=outputs, constraints={})
 
     def evaluate_many(self, designs: list[Mapping[str, float]], state: Mapping[str, float]) -> list[dict[str, float]]:
         """Outputs of already-checked designs at one checked state, in one surrogate call."""

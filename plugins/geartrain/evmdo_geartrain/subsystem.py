@@ -87,10 +87,12 @@ class GeartrainSubsystem(Subsystem):
 
         The state is unused (a gear train has none); repeated designs come from a bounded cache.
         """
-        return self._evaluate_checked(self.check_design(design), options or GearTrainOptions())
+        return self.evaluate_checked(self.check_design(design), state, options)
 
-    def _evaluate_checked(self, checked: dict, options: GearTrainOptions) -> Evaluation:
-        """:meth:`evaluate` of a design ``check_design`` returned (the exact solver's choice is checked once)."""
+    def evaluate_checked(self, design: dict, state: Mapping[str, float] | None = None,
+                         options: GearTrainOptions | None = None) -> Evaluation:
+        """:meth:`evaluate` of a design ``check_design`` returned (the core's protocol or the exact solver checked it)."""
+        checked, options = design, options or GearTrainOptions()
         key = (tuple(sorted(checked.items())), options)
         cache = self._evaluation_cache()
         cached = cache.get(key)
@@ -174,7 +176,7 @@ class GeartrainSubsystem(Subsystem):
         assert result.row is not None, "the exact search always ends on a row (the closest ratio at worst)"
         # checked here, once: the core takes the solution's evaluation instead of checking and evaluating again
         design = self.check_design(self._row_design(table, result.row, result.fw1_in, result.fw2_in))
-        return Solution(design=design, evaluations=result.visited, evaluation=self._evaluate_checked(design, options))
+        return Solution(design=design, evaluations=result.visited, evaluation=self.evaluate_checked(design, None, options))
 
     def _search_context(self, options: GearTrainOptions) -> tuple[CandidateTable, FaceWidthMemo, DurabilityContext]:
         """The candidate table, face-width memo and durability context of ``options``: what every call with
