@@ -27,11 +27,13 @@ ROUNDING_TOLERANCE = 1e-9
 
 def _number(value: Any) -> Any:
     """A float for a scalar, a float array for a vector of designs."""
-    return float(value) if np.ndim(value) == 0 else np.asarray(value, dtype=float)
+    if isinstance(value, float) or np.ndim(value) == 0:  # a float first: one design's output, without numpy's look
+        return float(value)
+    return np.asarray(value, dtype=float)
 
 
 def _snap(g: Any) -> Any:
-    if np.ndim(g) == 0:
+    if isinstance(g, float) or np.ndim(g) == 0:
         return 0.0 if abs(g) < ROUNDING_TOLERANCE else float(g)
     return np.where(np.abs(g) < ROUNDING_TOLERANCE, 0.0, g)
 
@@ -79,6 +81,8 @@ def uses_augmented_lagrangian(targets: Targets) -> bool:
 
 def priced_targets(targets: Targets) -> frozenset[str]:
     """The targets the augmented Lagrangian prices: those sent with a multiplier or a weight."""
+    if not targets.multipliers and not targets.weights:  # the nested formulation: nothing priced
+        return frozenset()
     return frozenset(set(targets.multipliers) | set(targets.weights))
 
 
@@ -89,7 +93,8 @@ def check_penalty_targets(spec: SubsystemSpec, targets: Targets, values: Mapping
     """
     values = targets.values if values is None else values
     for group in ("multipliers", "weights"):
-        unknown = set(getattr(targets, group)) - set(values)
+        sent = getattr(targets, group)
+        unknown = set(sent) - set(values) if sent else ()
         if unknown:
             raise InputError(f"{spec.name}: {group} name targets that were not sent: {sorted(unknown)}",
                              key=group, value=sorted(unknown))

@@ -46,12 +46,23 @@ class VehicleAnalysis:
         self.links = {link.role: link for link in links}
         self.simulator = simulator
         self._contributions: BoundedCache[VehicleContribution] = BoundedCache(CONTRIBUTION_CACHE_SIZE)
+        self._events: tuple[StudyConfig, list[str]] | None = None
+
+    @property
+    def events(self) -> list[str]:
+        """The events every evaluation simulates (``config.events``, derived once per configuration: a study's
+        configuration is not changed once its problem is built)."""
+        if self._events is None or self._events[0] is not self.config:
+            self._events = (self.config, self.config.events)
+        return self._events[1]
 
     def contribution(self, role: str, response: Response) -> VehicleContribution:
         key = _contribution_key(role, response.design)
         cached = self._contributions.get(key)
         if cached is None:
-            evaluation = Evaluation(design=response.design, outputs=response.outputs)
+            # the response's own design and outputs (copied: the plugin may keep them), already contract
+            # types: the response was built from a validated evaluation, or validated where it crossed a process
+            evaluation = Evaluation.model_construct(design=dict(response.design), outputs=dict(response.outputs))
             subsystem = self.links[role].subsystem
             cached = subsystem.vehicle_contribution(evaluation, role)
             if cached is None:
@@ -75,7 +86,7 @@ class VehicleAnalysis:
     def __call__(self, x: Mapping[str, DesignValue], responses: Mapping[str, Response]):
         assembly = self.assembly(x, responses)
         self.simulator.warn_ignored(assembly)
-        result = self.simulator.simulate(assembly, self.config.events)
+        result = self.simulator.simulate(assembly, self.events)
         if self.config.objectives is not None:  # a Pareto study: every objective, minimised
             values = [objective_value(o, result, responses) for o in self.config.objectives]
             return tuple(minimised(self.config.objectives, values)), {}, result

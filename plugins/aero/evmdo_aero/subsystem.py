@@ -13,6 +13,7 @@ from evmdo.contracts import (
     DesignValue,
     Evaluation,
     OutputSpec,
+    OutputValue,
     RealVariable,
     SubsystemSpec,
     TargetSpec,
@@ -143,7 +144,8 @@ class AeroSubsystem(Subsystem):
         """:meth:`evaluate` of a design ``check_design`` returned (the core's protocol checked it already)."""
         if state is None and options is not None:
             state = options.state()
-        outputs = self.evaluate_many([{n: float(design[n]) for n in ELEMENTS}], self.check_state(state))[0]
+        predicted = self.evaluate_many([{n: float(design[n]) for n in ELEMENTS}], self.check_state(state))[0]
+        outputs: dict[str, OutputValue] = dict(predicted)
         # the checked design and outputs made here, floats: constructed, as validating them would give the same
         return Evaluation.model_construct(design=dict(design), outputs=outputs, constraints={})
 
