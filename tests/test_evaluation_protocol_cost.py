@@ -157,3 +157,23 @@ def test_a_studys_events_are_derived_once_per_configuration():
     other, _ = load_study(STUDIES / "all_events_battery2.yaml")
     analysis.config = other  # a new configuration object: its own events
     assert analysis.events == other.events and len(other.events) == 5
+
+
+def test_contributions_are_kept_per_role_so_the_wings_churn_keeps_the_gear_trains():
+    from evmdo.plugins import get_plugin_manager
+    from evmdo.study.config import load_study
+    from evmdo.study.problem import CONTRIBUTION_CACHE_SIZE, build_problem
+
+    config, _ = load_study(STUDIES / "all_events_battery2.yaml")
+    coordinator = build_problem(config, get_plugin_manager())
+    evaluation = coordinator.evaluate(coordinator.decode(coordinator.encode({**config.fix, **{
+        v.name: v.start for v in config.free_variables}})))
+    analysis, gears = coordinator.analysis, evaluation.responses["geartrain_front"]
+    kept = analysis.contribution("geartrain_front", gears)
+    aero = analysis.links["aero"].subsystem
+    rng = random.Random(17)
+    for _ in range(CONTRIBUTION_CACHE_SIZE + 20):  # more wing designs than a role keeps
+        design = {name: rng.uniform(-4.0, 4.0) for name in aero.spec.baseline_design}
+        analysis.contribution("aero", aero.optimize(Targets(fixed_design=design, seed=0)))
+    assert len(analysis._contributions["aero"]) == CONTRIBUTION_CACHE_SIZE
+    assert analysis.contribution("geartrain_front", gears) is kept

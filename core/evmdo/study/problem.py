@@ -31,10 +31,11 @@ from .config import StudyConfig
 from .objectives import minimised, objective_value, weighted_score
 from .validation import check_fixed_designs, check_link, check_powertrain
 
-#: Vehicle contributions kept per study process (an aero map costs a surrogate call over its grid, and keeps
-#: the nodes the lap simulator filled). A lazy aero map holds ~0.2 MB, so 4 096 of them grew a worker by
-#: ~0.8 GB, touching fresh pages every evaluation; the main job's 126 repeated wing designs in 1 323
-#: evaluations all come back within 256.
+#: Vehicle contributions kept per role in a study process (an aero map costs a surrogate call over its grid,
+#: and keeps the nodes the lap simulator filled). A lazy aero map holds ~0.2 MB, so 4 096 of them grew a
+#: worker by ~0.8 GB, touching fresh pages every evaluation; the main job's 126 repeated wing designs in
+#: 1 323 evaluations all come back within 256. Per role, so that the wings' churn does not push out the
+#: gear trains' few designs.
 CONTRIBUTION_CACHE_SIZE = 256
 
 
@@ -45,7 +46,7 @@ class VehicleAnalysis:
         self.config = config
         self.links = {link.role: link for link in links}
         self.simulator = simulator
-        self._contributions: BoundedCache[VehicleContribution] = BoundedCache(CONTRIBUTION_CACHE_SIZE)
+        self._contributions: dict[str, BoundedCache[VehicleContribution]] = {}
         self._events: tuple[StudyConfig, list[str]] | None = None
 
     @property
@@ -57,8 +58,11 @@ class VehicleAnalysis:
         return self._events[1]
 
     def contribution(self, role: str, response: Response) -> VehicleContribution:
+        cache = self._contributions.get(role)
+        if cache is None:
+            cache = self._contributions[role] = BoundedCache(CONTRIBUTION_CACHE_SIZE)
         key = _contribution_key(role, response.design)
-        cached = self._contributions.get(key)
+        cached = cache.get(key)
         if cached is None:
             # the response's own design and outputs (copied: the plugin may keep them), already contract
             # types: the response was built from a validated evaluation, or validated where it crossed a process
@@ -68,7 +72,7 @@ class VehicleAnalysis:
             if cached is None:
                 raise PluginError(f"{role}: subsystem '{response.subsystem}' contributes nothing to a vehicle")
             cached = signed(cached, subsystem)
-            self._contributions.put(key, cached)
+            cache.put(key, cached)
         return cached
 
     def assembly(self, x: Mapping[str, DesignValue], responses: Mapping[str, Response]) -> VehicleAssembly:
