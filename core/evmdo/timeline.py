@@ -7,9 +7,9 @@ elsewhere), in nanoseconds, then the event's name and an optional number (a bloc
 item's index). The clock is ``time.perf_counter_ns``, the same ``CLOCK_MONOTONIC`` in every
 process of the machine, so the lines of all processes sort into one timeline. Between two stamps
 of a process, wall = CPU + waiting for a core (the machine's other load) + blocked (waiting for
-another process): on a shared machine the second says how much of a chain the load added. ``python -m
-evmdo.timeline PATH`` prints where the time went per process and the critical chain of a block
-(``evmdo.timeline_report``).
+another process): on a shared machine the second says how much of a chain the load added.
+``python benchmarks/study_timeline.py --read PATH`` prints where the time went per process and the
+critical chain of a block.
 
 Each line is one ``write`` to a file opened with ``O_APPEND`` (atomic for lines this short), so a
 process killed at any point leaves whole lines, and nothing is buffered in a forked copy. Unset,
