@@ -255,7 +255,7 @@ def solve_run(performance, lengths: np.ndarray, curvature: np.ndarray, start_spe
     """``kernel_lap.solve`` on a performance: (speeds, caps, envelope, per-wheel, per-segment, totals).
 
     ``merge``: the earlier run's speeds, caps, envelope and its per-wheel and per-segment arrays in
-    full (``Run.kernel_arrays``, a merged run's completed by ``events._segment_arrays``); a merged
+    full (``Run.kernel_arrays``, a merged run's completed by ``runs._segment_arrays``); a merged
     run's own per-wheel and per-segment arrays are its head's, up to where it joins the earlier run.
     """
     merge_speed, merge_steady, merge_braking, merge_wheels, merge_segments = (

@@ -1,6 +1,6 @@
 """One run in one compiled call: steady caps, both passes, energy bookkeeping, pack losses, totals and loads.
 
-What ``events.solve_run`` does with ``solver.speed_profile``, ``energy.segment_energy``,
+What ``runs.solve_run`` does with ``solver.speed_profile``, ``energy.segment_energy``,
 ``sag.with_pack_losses`` and ``loads.run_loads`` (the reference, which stays the specification),
 fused so that a run costs one call into the kernel instead of a dozen small numpy and kernel
 calls: the Python around the kernel was as costly as the kernel itself.

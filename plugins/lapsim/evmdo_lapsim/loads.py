@@ -58,7 +58,7 @@ def chain_losses_W(vehicle: VehicleModel, run) -> tuple[np.ndarray, np.ndarray, 
 
 
 def run_loads(vehicle: VehicleModel, run) -> RunLoads:
-    """The loads of one solved :class:`events.Run` (summed by the kernel when it solved the run)."""
+    """The loads of one solved :class:`runs.Run` (summed by the kernel when it solved the run)."""
     if getattr(run, "kernel_arrays", None) is not None:
         return _kernel_loads(run.kernel_arrays[5])
     energy, time = run.energy, run.energy.time_s

@@ -102,7 +102,7 @@ def test_a_merged_run_keeps_its_head_and_sums_as_the_copied_arrays_did(voltage_m
     """The running lap's segments from its join on are the standing lap's: not copied, read in place, the same sums."""
     from dataclasses import replace
 
-    from evmdo_lapsim import events as ev, kernel_lap as kl
+    from evmdo_lapsim import events as ev, kernel_lap as kl, runs as lapsim_runs
     from evmdo_lapsim.energy import JoinedEnergy, SegmentEnergy
     from evmdo_lapsim.simulator import Prepared
 
@@ -121,7 +121,7 @@ def test_a_merged_run_keeps_its_head_and_sums_as_the_copied_arrays_did(voltage_m
     sag = kernel._run_arguments(prepared.endurance)[8]
     assert np.array_equal(totals, kl._totals(speeds, running.lengths_m, wheels, segments.copy(), sag, 0))
     assert isinstance(running.energy, JoinedEnergy)
-    copied = ev._segment_arrays(running)
+    copied = lapsim_runs._segment_arrays(running)
     assert np.array_equal(copied[0], wheels) and np.array_equal(copied[1], segments)
     for name in SegmentEnergy.__dataclass_fields__:  # the lazily joined record: the old full arrays' views
         value = getattr(running.energy, name)

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from evmdo_lapsim import events as ev, kernel, kernel_lap as kl
+from evmdo_lapsim import events as ev, kernel, kernel_lap as kl, runs as lapsim_runs
 from evmdo_lapsim.baseline import baseline_assembly
 from evmdo_lapsim.energy import SegmentEnergy
 from evmdo_lapsim.loads import run_loads
@@ -64,7 +64,7 @@ def test_the_one_pass_record_and_sums_are_the_two_passes(simulator, voltage_mode
         count = run.lengths_m.size
         old_wheels, old_segments = np.empty((count, 3, 4)), np.empty((count, kl.SEGMENT_ROWS))
         kernel.kernel_runs.segment_energy(kernel.vehicle_parameters(performance.vehicle), speeds, run.lengths_m,
-                                          run.curvature_1pm, ev.regeneration_cap_W(performance), old_wheels, old_segments, count)
+                                          run.curvature_1pm, lapsim_runs.regeneration_cap_W(performance), old_wheels, old_segments, count)
         sag = kernel._run_arguments(performance)[8]
         if sag[4] <= 0.0:
             old_segments[:, kl.PACK_J] = 0.0

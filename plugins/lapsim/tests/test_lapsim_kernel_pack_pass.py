@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from evmdo_lapsim import events as ev, kernel, kernel_lap as kl
+from evmdo_lapsim import events as ev, kernel, kernel_lap as kl, runs as lapsim_runs
 from evmdo_lapsim.baseline import baseline_assembly
 from evmdo_lapsim.simulator import LapSim, Prepared
 
@@ -84,7 +84,7 @@ def test_pack_losses_in_the_summing_pass_equal_their_own_pass(stop_fraction):
     stop = int(stop_fraction * run.lengths_m.size)
     raw = np.zeros_like(solved_segments)  # the segments before their pack losses: what segment_energy writes
     kernel.kernel_runs.segment_energy(kernel.vehicle_parameters(prepared.endurance.vehicle), speeds, run.lengths_m,
-                                      run.curvature_1pm, ev.regeneration_cap_W(prepared.endurance), np.empty_like(wheels), raw,
+                                      run.curvature_1pm, lapsim_runs.regeneration_cap_W(prepared.endurance), np.empty_like(wheels), raw,
                                       run.lengths_m.size)
     expected_segments, expected_totals = two_pass_totals(speeds, run.lengths_m, wheels, raw, sag, stop)
     fused = raw.copy()

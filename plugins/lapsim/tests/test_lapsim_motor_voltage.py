@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from evmdo.contracts import BatteryProperties
-from evmdo_lapsim import events as ev
+from evmdo_lapsim import events as ev, kernel, runs as lapsim_runs
 from evmdo_lapsim.baseline import BASELINE_BATTERY, baseline_assembly
 from evmdo_lapsim.energy import SegmentEnergy
 from evmdo_lapsim.loads import chain_losses_W, run_loads
@@ -136,8 +136,8 @@ def test_a_run_books_the_pack_loss_on_top_of_the_terminal_energy():
     assert prepared.vehicle.motor.dc_voltage_V == pytest.approx(float(dc_link_voltage_V(80000.0, 532.8, 0.18)))
     assert prepared.endurance.vehicle.motor.dc_voltage_V > prepared.vehicle.motor.dc_voltage_V  # 74 kW sags less
     run = ev.solve_run(prepared.events, simulator.track("autocross"), 0.0, closed=False)
-    lossless = ev.kernel.segment_energy(prepared.vehicle, run.profile.speed_mps, run.lengths_m, run.curvature_1pm,
-                                        ev.regeneration_cap_W(prepared.events))
+    lossless = kernel.segment_energy(prepared.vehicle, run.profile.speed_mps, run.lengths_m, run.curvature_1pm,
+                                        lapsim_runs.regeneration_cap_W(prepared.events))
     net = lambda e: float(np.sum(e.battery_out_J - e.battery_in_J))  # noqa: E731
     assert net(run.energy) == pytest.approx(net(lossless) + float(np.sum(run.energy.pack_loss_J)), rel=1e-12)
     assert 0.005 < float(np.sum(run.energy.pack_loss_J)) / float(np.sum(lossless.battery_out_J)) < 0.08
