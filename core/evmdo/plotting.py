@@ -70,7 +70,7 @@ def reused_figure(kind: Hashable, build: Callable[[], Parts]) -> Parts:
     have the same axes, labels and legends: building them once saves a new figure's axes, its ticks
     (each tick is four artists, copied from the axis' first) and its fixed artists, a third of such a
     figure's cost. ``kind`` must name everything ``build`` depends on. The caller resets what the last
-    one changed (:func:`reset_layout`, ``relim``), so the file is byte for byte the fresh figure's (tested).
+    one changed (:func:`tight_layout`, ``relim``), so the file is byte for byte the fresh figure's (tested).
     """
     if not REUSE_FIGURES:
         return build()
@@ -101,13 +101,15 @@ def new_figure(**subplots: Any):
     return figure, figure.subplots(**subplots)
 
 
-def reset_layout(figure) -> None:
-    """Back to a new figure's subplot parameters, so that ``tight_layout`` starts where a fresh figure's does."""
+def tight_layout(figure) -> None:
+    """``figure.tight_layout()`` from a new figure's subplot parameters, so that a kept figure
+    (:func:`reused_figure`) is laid out where a fresh one would be, not from its last layout."""
     from matplotlib.figure import SubplotParams
 
     defaults = SubplotParams()  # rcParams' figure.subplot.*, as a new figure reads them
     figure.subplots_adjust(left=defaults.left, right=defaults.right, bottom=defaults.bottom, top=defaults.top,
                            wspace=defaults.wspace, hspace=defaults.hspace)
+    figure.tight_layout()
 
 
 def warm_up() -> None:

@@ -16,9 +16,9 @@ from ..plotting import (
     new_figure,
     pyplot,
     remove_artists,
-    reset_layout,
     reused_figure,
     save_figure,
+    tight_layout,
 )
 
 plt = pyplot()  # the house style from the first figure on (importing matplotlib.pyplot here would skip it)
@@ -67,8 +67,7 @@ def convergence(rows: list[dict], directory: Path, formats: Sequence[str] = DEFA
     notes.append(axis.text(0.01, 0.98, f"{scores.size} evaluations, {infeasible} infeasible or failed",
                            transform=axis.transAxes, va="top", fontsize=9, color="0.3"))
     axis.legend(loc="lower right")
-    reset_layout(figure)
-    figure.tight_layout()
+    tight_layout(figure)
     return save_figure(figure, directory, "convergence", formats)
 
 
@@ -102,8 +101,7 @@ def score_bars(baseline: dict, best: dict, directory: Path, formats: Sequence[st
     axis.relim()
     axis.autoscale_view()
     axis.legend(loc="upper left")
-    reset_layout(figure)
-    figure.tight_layout()
+    tight_layout(figure)
     return save_figure(figure, directory, "scores", formats)
 
 
@@ -149,7 +147,6 @@ def speed_differences(baseline, optimum, directory: Path, formats: Sequence[str]
         top.set_title(f"{event}: speed along the course, optimum against baseline")
         top.autoscale_view()
         bottom.autoscale_view()
-        reset_layout(figure)
-        figure.tight_layout()
+        tight_layout(figure)
         written += save_figure(figure, directory, f"speed_difference_{event}", formats)
     return written

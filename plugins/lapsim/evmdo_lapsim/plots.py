@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.colors import Normalize
 
 from evmdo.contracts import CompetitionResult, Trace
-from evmdo.plotting import DEFAULT_FORMATS, PlotJob, new_figure, pyplot, remove_artists, reset_layout, reused_figure, save_figure
+from evmdo.plotting import DEFAULT_FORMATS, PlotJob, new_figure, pyplot, remove_artists, reused_figure, save_figure, tight_layout
 
 from .envelope import Performance
 from .tracks import Track, plot_track
@@ -123,8 +123,7 @@ def course_speed(name: str, trace: Trace, track: Track | None, directory: Path, 
         lap_kmh = TO_KMH * _lap_speed_on_track(trace, track)
         colours.set_array(0.5 * (lap_kmh[1:] + lap_kmh[:-1]))  # each segment by its nodes' mean, as plot_track
         colours.set_clim(float(lap_kmh.min()), float(lap_kmh.max()))  # its colour bar follows
-    reset_layout(figure)
-    figure.tight_layout()
+    tight_layout(figure)
     return save_figure(figure, directory, f"speed_{name}", formats)
 
 
@@ -152,8 +151,7 @@ def acceleration_run(trace: Trace, time_s: float | None, directory: Path, format
     axes.relim()
     axes.autoscale_view()
     axes.set_ylim(0, speed_kmh.max() * 1.15)
-    reset_layout(figure)
-    figure.tight_layout()
+    tight_layout(figure)
     return save_figure(figure, directory, "speed_acceleration", formats)
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from evmdo.plotting import new_figure, remove_artists, reset_layout, reused_figure, save_figure
+from evmdo.plotting import new_figure, remove_artists, reused_figure, save_figure, tight_layout
 
 from .plots import PlotInputs
 
@@ -73,6 +73,5 @@ def lap_energy(energy_per_lap_Wh: Sequence[float], inputs: PlotInputs | None, di
     bar_axes.relim()
     bar_axes.autoscale_view()
     bar_axes.set_ylim(0, energy.max() * 1.2 if energy.size and energy.max() > 0 else 1.0)
-    reset_layout(figure)
-    figure.tight_layout()
+    tight_layout(figure)
     return save_figure(figure, directory, "endurance_energy_per_lap", formats)

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from evmdo.contracts import SkidpadResult, Trace
-from evmdo.plotting import new_figure, pyplot, remove_artists, reset_layout, reused_figure, save_figure
+from evmdo.plotting import new_figure, pyplot, remove_artists, reused_figure, save_figure, tight_layout
 
 from .envelope import Performance
 from .plots import PlotInputs
@@ -99,8 +99,7 @@ def gg_diagram(traces: Mapping[str, Trace], inputs: PlotInputs | None, directory
         if handle is not None and hasattr(handle, "set_sizes"):
             handle.set_sizes([30])
             handle.set_alpha(1.0)
-    reset_layout(figure)
-    figure.tight_layout()
+    tight_layout(figure)
     return save_figure(figure, directory, "gg_diagram", formats)
 
 
@@ -140,8 +139,7 @@ def skidpad_point(result: SkidpadResult, inputs: PlotInputs, directory: Path, fo
     axes.autoscale_view()
     axes.set_ylim(0, max(capability_g.max(), lateral_g) * 1.25)
     axes.set_xlim(0, min(speed_kmh.max(), 2.5 * result.speed_kmh))
-    reset_layout(figure)
-    figure.tight_layout()
+    tight_layout(figure)
     return save_figure(figure, directory, "skidpad", formats)
 
 
