@@ -88,6 +88,12 @@ class CandidateTable:
         return {"dp1": dp1.astype(float), "dp2": dp2.astype(float), **teeth,
                 "ring_output": np.asarray(index) < self.tooth_sets.shape[1]}
 
+    def row_design(self, row: int) -> dict[str, int | bool]:
+        """One row's design columns as Python values (:meth:`rows` of one row, without its arrays)."""
+        row, sets = int(row), self.tooth_sets.shape[1]
+        dp1, dp2, n1, n2, n3, n4 = (int(value) for value in self.tooth_sets[:, row % sets].tolist())
+        return {"dp1": dp1, "dp2": dp2, "n1": n1, "n2": n2, "n3": n3, "n4": n4, "ring_output": row < sets}
+
     def face_width_bounds_in(self, index) -> tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
         """(lightest, widest) allowed FW1 and (lightest, widest) allowed FW2 of the selected rows."""
         dp1, dp2, n1, _, n3, _ = self._sets(index)

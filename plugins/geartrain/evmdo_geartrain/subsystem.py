@@ -214,8 +214,7 @@ class GeartrainSubsystem(Subsystem):
 
     @staticmethod
     def _row_design(table: CandidateTable, row: int, fw1_in: float, fw2_in: float) -> dict:
-        """The design of candidate ``row`` at the given face widths (the integers of :meth:`CandidateTable.rows`)."""
-        row, sets = int(row), table.tooth_sets.shape[1]
-        dp1, dp2, n1, n2, n3, n4 = (int(value) for value in table.tooth_sets[:, row % sets].tolist())
-        return {"dp1": dp1, "dp2": dp2, "n1": n1, "n2": n2, "n3": n3, "n4": n4,
-                "fw1_in": float(fw1_in), "fw2_in": float(fw2_in), "ring_output": row < sets}
+        """The design of candidate ``row`` at the given face widths."""
+        columns = table.row_design(row)
+        return {**{k: columns[k] for k in ("dp1", "dp2", "n1", "n2", "n3", "n4")},
+                "fw1_in": float(fw1_in), "fw2_in": float(fw2_in), "ring_output": columns["ring_output"]}

@@ -41,3 +41,13 @@ def test_the_window_span_holds_the_window_rows():
         assert np.array_equal(table.ratio_order[start:stop][inside], rows)
         assert np.all(np.abs(table.gear_ratio[rows] - target) <= slack)
         assert np.array_equal(table.sorted_lightest_mass_kg[start:stop], table.lightest_mass_kg[table.ratio_order[start:stop]])
+
+
+def test_a_rows_design_is_the_tables_columns_of_that_row():
+    table = _table(GearTrainOptions.thesis())
+    rows = np.arange(len(table))
+    columns = table.rows(rows)
+    for row in np.random.default_rng(5).choice(rows, 200, replace=False).tolist() + [0, len(table) - 1]:
+        design = table.row_design(row)
+        assert design == {name: values[row].item() for name, values in columns.items()}
+        assert all(type(value) is (bool if name == "ring_output" else int) for name, value in design.items())
